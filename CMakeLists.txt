@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.22)
+project(sherd VERSION 0.1.0 DESCRIPTION "Segmentation of scanned relic fragments" LANGUAGES CXX)
+
+option(SHERD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHERD_BUILD_BENCH "Build the benchmarks in bench/" OFF)
+option(SHERD_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SHERD_WERROR "Treat warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+
+add_library(sherd_warnings INTERFACE)
+target_compile_options(sherd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${SHERD_WERROR}>:-Werror>)
+
+# The algorithms and their I/O. One stage per source file.
+# Sources are globbed per folder so that adding a stage is adding a file.
+file(GLOB SHERD_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp)
+add_library(sherd ${SHERD_CORE_SOURCES})
+add_library(sherd::sherd ALIAS sherd)
+target_compile_features(sherd PUBLIC cxx_std_20)
+target_include_directories(sherd PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(sherd PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+                      $<BUILD_INTERFACE:sherd_warnings>)
+
+# Ground truth: the synthetic fragment generator (OpenVDB iso-surfacing) and
+# the evaluator. Kept out of the core library so that users of the segmenter
+# do not link OpenVDB.
+file(GLOB SHERD_GROUNDTRUTH_SOURCES CONFIGURE_DEPENDS src/synth/*.cpp src/eval/*.cpp)
+add_library(sherd_groundtruth ${SHERD_GROUNDTRUTH_SOURCES})
+target_link_libraries(sherd_groundtruth PUBLIC sherd PRIVATE OpenVDB::openvdb TBB::tbb fmt::fmt
+                      nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sherd_warnings>)
+
+# The command-line tool, build/sherd.
+file(GLOB SHERD_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
+add_executable(sherd_cli ${SHERD_CLI_SOURCES})
+set_target_properties(sherd_cli PROPERTIES OUTPUT_NAME sherd RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(sherd_cli PRIVATE sherd sherd_groundtruth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+                      CLI11::CLI11 $<BUILD_INTERFACE:sherd_warnings>)
+
+if(SHERD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHERD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SHERD_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sherd sherd_cli EXPORT sherdTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sherdTargets NAMESPACE sherd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)
+configure_package_config_file(cmake/sherdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sherdConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sherdConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sherdConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sherdConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)

@@ -1,0 +1,30 @@
+// sherd: segmentation of scanned relic fragments into original and fracture
+// faces, with their edge feature lines (Xun et al. 2015, extended).
+#include "commands.h"
+
+#include "sherd/errors.h"
+
+#include <fmt/core.h>
+
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sherd: segments a scanned fragment into faces, tells original surface from fracture\n"
+      "surface, and extracts the edge feature lines between faces."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sherd 0.1.0");
+  sherd::cli::add_segment_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const sherd::Error& e) {
+    fmt::print(stderr, "sherd: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sherd: internal error: {}\n", e.what());
+    return 2;
+  }
+  return sherd::cli::exit_status;
+}

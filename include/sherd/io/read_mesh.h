@@ -1,0 +1,51 @@
+// Mesh readers: PLY (ascii, binary little/big endian), OBJ, OFF, STL (ascii
+// and binary), chosen by content first and extension second. Stage 0 of
+// SPEC: polygons are fan-triangulated, STL corners are welded by exact
+// position, triangles with a repeated corner or zero area are dropped and
+// counted. Vertex order of the file is kept: mesh vertex i is file vertex i.
+#pragma once
+
+#include "sherd/mesh.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sherd {
+
+/// What loading found and removed, for the JSON report.
+struct CleaningReport {
+  std::string format;                      ///< "ply-ascii", "ply-binary-le", "obj", "stl-binary", ...
+  std::size_t file_vertices = 0;           ///< vertices as stored (STL: 3 per facet, before welding)
+  std::size_t file_faces = 0;              ///< polygons as stored
+  std::size_t welded_vertices = 0;         ///< STL corners merged into an earlier one
+  std::size_t dropped_repeated_corner = 0; ///< triangles with two equal indices
+  std::size_t dropped_zero_area = 0;       ///< triangles whose corners are collinear
+  std::size_t unreferenced_vertices = 0;   ///< vertices no triangle uses
+};
+
+/// A loaded mesh with what cleaning did and, for PLY, every other scalar
+/// vertex property by name (gt_facet, gt_fracture, segment, ...).
+struct LoadedMesh {
+  Mesh mesh;
+  CleaningReport cleaning;
+  std::map<std::string, std::vector<double>> vertex_properties;
+};
+
+/// Reads a mesh file.
+/// \throw IoError when the file is missing or unreadable.
+/// \throw InvalidInput when its content is not a usable triangle mesh; the
+///        message names the file and the problem in one line.
+[[nodiscard]] LoadedMesh read_mesh(const std::filesystem::path& path);
+
+/// Reads a mesh from bytes already in memory; `name` is used in messages and
+/// its extension as the format hint. What the fuzzers call.
+[[nodiscard]] LoadedMesh read_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name);
+
+/// File extensions read_mesh understands, lower case with the dot.
+[[nodiscard]] const std::vector<std::string>& mesh_extensions();
+
+}  // namespace sherd

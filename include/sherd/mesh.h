@@ -1,0 +1,58 @@
+// The indexed triangle mesh every stage works on, and its CSR adjacency.
+//
+// Positions are a contiguous array of float triples and triangles are
+// uint32 triples (libigl's V/F). Topology never changes after loading, so
+// adjacency is built once in compressed-sparse-row form and tolerates
+// non-manifold scan edges, open boundaries and several components.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sherd {
+
+using Vec3 = Eigen::Vector3f;
+using Triangle = std::array<std::uint32_t, 3>;
+
+/// Vertex positions and triangles; vertex i is input vertex i.
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<Triangle> triangles;
+
+  [[nodiscard]] std::size_t vertex_count() const { return positions.size(); }
+  [[nodiscard]] std::size_t triangle_count() const { return triangles.size(); }
+};
+
+/// Compressed sparse rows: row i is items[offsets[i] .. offsets[i+1]).
+struct Csr {
+  std::vector<std::uint32_t> offsets;  ///< size rows+1, offsets[0] == 0
+  std::vector<std::uint32_t> items;
+
+  [[nodiscard]] std::size_t rows() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  [[nodiscard]] std::span<const std::uint32_t> operator[](std::size_t row) const {
+    return {items.data() + offsets[row], items.data() + offsets[row + 1]};
+  }
+  [[nodiscard]] std::uint32_t degree(std::size_t row) const {
+    return offsets[row + 1] - offsets[row];
+  }
+};
+
+/// The 1-ring N(v) of every vertex: its distinct edge neighbours, sorted.
+[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh);
+
+/// The triangles incident to every vertex, in triangle order.
+[[nodiscard]] Csr vertex_triangles(const Mesh& mesh);
+
+/// Mean length ℓ of the distinct mesh edges; every length parameter of sherd
+/// is a multiple of it. Zero for a mesh without edges.
+[[nodiscard]] double mean_edge_length(const Mesh& mesh, const Csr& neighbours);
+
+/// Vertices on an open boundary: those with an edge used by one triangle only.
+[[nodiscard]] std::vector<std::uint8_t> boundary_vertices(const Mesh& mesh, const Csr& neighbours,
+                                                          const Csr& triangles_of_vertex);
+
+}  // namespace sherd

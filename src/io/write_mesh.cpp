@@ -1,0 +1,146 @@
+#include "sherd/io/write_mesh.h"
+
+#include "sherd/errors.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <system_error>
+#include <unistd.h>
+
+namespace sherd {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the PLY writer assumes a little-endian host");
+
+/// A temporary name beside `path` that no concurrent writer will pick.
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  return path.parent_path() /
+         fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
+}
+
+template <class T>
+void put(std::ostream& out, T value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& fill) {
+  const auto temporary = temporary_beside(path);
+  try {
+    {
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      if (!out) throw IoError(path, "cannot create file: " + std::string(std::strerror(errno)));
+      fill(out);
+      out.flush();
+      if (!out) throw IoError(path, "write failed: " + std::string(std::strerror(errno)));
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) throw IoError(path, "cannot rename temporary file: " + ec.message());
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw;
+  }
+}
+
+void write_ply(const std::filesystem::path& path, const Mesh& mesh,
+               std::span<const PlyVertexProperty> properties) {
+  const std::size_t n = mesh.vertex_count();
+  for (const auto& property : properties) {
+    std::visit([&](auto values) {
+      if (values.size() != n)
+        throw Error(fmt::format("{}: property {} has {} values for {} vertices", path.string(),
+                                property.name, values.size(), n));
+    }, property.values);
+  }
+  write_file_atomically(path, [&](std::ostream& out) {
+    std::string header = fmt::format(
+        "ply\nformat binary_little_endian 1.0\ncomment written by sherd\n"
+        "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n", n);
+    std::size_t stride = 3 * sizeof(float);
+    for (const auto& property : properties) {
+      std::visit([&](auto values) {
+        using T = typename decltype(values)::element_type;
+        const char* type = std::is_same_v<T, const float>          ? "float"
+                           : std::is_same_v<T, const std::int32_t> ? "int"
+                                                                   : "uchar";
+        header += fmt::format("property {} {}\n", type, property.name);
+        stride += sizeof(T);
+      }, property.values);
+    }
+    header += fmt::format("element face {}\nproperty list uchar int vertex_indices\nend_header\n",
+                          mesh.triangle_count());
+    out << header;
+
+    // Interleave into one buffer per block of vertices: one write call per
+    // block instead of one per value.
+    constexpr std::size_t block = 1 << 14;
+    std::vector<char> buffer(block * stride);
+    for (std::size_t first = 0; first < n; first += block) {
+      const std::size_t count = std::min(block, n - first);
+      char* cursor = buffer.data();
+      for (std::size_t i = first; i < first + count; ++i) {
+        std::memcpy(cursor, mesh.positions[i].data(), 3 * sizeof(float));
+        cursor += 3 * sizeof(float);
+        for (const auto& property : properties) {
+          std::visit([&](auto values) {
+            std::memcpy(cursor, &values[i], sizeof values[i]);
+            cursor += sizeof values[i];
+          }, property.values);
+        }
+      }
+      out.write(buffer.data(), cursor - buffer.data());
+    }
+    constexpr std::size_t face_bytes = 1 + 3 * sizeof(std::int32_t);
+    buffer.resize(block * face_bytes);
+    for (std::size_t first = 0; first < mesh.triangle_count(); first += block) {
+      const std::size_t count = std::min(block, mesh.triangle_count() - first);
+      char* cursor = buffer.data();
+      for (std::size_t t = first; t < first + count; ++t) {
+        *cursor++ = 3;
+        std::memcpy(cursor, mesh.triangles[t].data(), 3 * sizeof(std::uint32_t));
+        cursor += 3 * sizeof(std::uint32_t);
+      }
+      out.write(buffer.data(), cursor - buffer.data());
+    }
+  });
+}
+
+void write_obj_polylines(const std::filesystem::path& path, const Mesh& mesh,
+                         std::span<const std::vector<std::uint32_t>> polylines) {
+  // Only the vertices the lines use are written, renumbered in order of first
+  // use, so the file opens as lines rather than as the whole point cloud.
+  std::vector<std::uint32_t> obj_index(mesh.vertex_count(), 0);
+  std::vector<std::uint32_t> used;
+  for (const auto& line : polylines)
+    for (std::uint32_t v : line)
+      if (obj_index[v] == 0) {
+        used.push_back(v);
+        obj_index[v] = static_cast<std::uint32_t>(used.size());
+      }
+  write_file_atomically(path, [&](std::ostream& out) {
+    fmt::memory_buffer text;
+    fmt::format_to(std::back_inserter(text), "# sherd edge feature lines: {} polylines\n", polylines.size());
+    for (std::uint32_t v : used) {
+      const Vec3& p = mesh.positions[v];
+      fmt::format_to(std::back_inserter(text), "v {} {} {}\n", p.x(), p.y(), p.z());
+    }
+    for (const auto& line : polylines) {
+      text.push_back('l');
+      for (std::uint32_t v : line) fmt::format_to(std::back_inserter(text), " {}", obj_index[v]);
+      text.push_back('\n');
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
+}
+
+}  // namespace sherd

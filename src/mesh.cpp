@@ -1,0 +1,104 @@
+#include "sherd/mesh.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sherd {
+
+Csr vertex_neighbours(const Mesh& mesh) {
+  const std::size_t n = mesh.vertex_count();
+  // Every triangle offers each corner its two other corners; rows are then
+  // sorted and deduplicated in place and compacted, all in flat arrays.
+  std::vector<std::uint32_t> count(n + 1, 0);
+  for (const Triangle& t : mesh.triangles)
+    for (std::uint32_t c : t) count[c + 1] += 2;
+  for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
+  std::vector<std::uint32_t> raw(count[n]);
+  std::vector<std::uint32_t> cursor(count.begin(), count.end() - 1);
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      raw[cursor[t[k]]++] = t[(k + 1) % 3];
+      raw[cursor[t[k]]++] = t[(k + 2) % 3];
+    }
+  std::vector<std::uint32_t> unique_count(n, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      auto* first = raw.data() + count[v];
+      auto* last = raw.data() + count[v + 1];
+      std::sort(first, last);
+      unique_count[v] = static_cast<std::uint32_t>(std::unique(first, last) - first);
+    }
+  });
+  Csr csr;
+  csr.offsets.resize(n + 1);
+  csr.offsets[0] = 0;
+  for (std::size_t v = 0; v < n; ++v) csr.offsets[v + 1] = csr.offsets[v] + unique_count[v];
+  csr.items.resize(csr.offsets[n]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v)
+      std::copy_n(raw.data() + count[v], unique_count[v], csr.items.data() + csr.offsets[v]);
+  });
+  return csr;
+}
+
+Csr vertex_triangles(const Mesh& mesh) {
+  const std::size_t n = mesh.vertex_count();
+  Csr csr;
+  csr.offsets.assign(n + 1, 0);
+  for (const Triangle& t : mesh.triangles)
+    for (std::uint32_t c : t) ++csr.offsets[c + 1];
+  for (std::size_t i = 0; i < n; ++i) csr.offsets[i + 1] += csr.offsets[i];
+  csr.items.resize(csr.offsets[n]);
+  std::vector<std::uint32_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
+  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
+    for (std::uint32_t c : mesh.triangles[t]) csr.items[cursor[c]++] = t;
+  return csr;
+}
+
+double mean_edge_length(const Mesh& mesh, const Csr& neighbours) {
+  struct Sum {
+    double length = 0;
+    std::size_t edges = 0;
+  };
+  const Sum total = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, neighbours.rows(), 4096), Sum{},
+      [&](const auto& range, Sum sum) {
+        for (std::size_t v = range.begin(); v != range.end(); ++v)
+          for (std::uint32_t u : neighbours[v])
+            if (u > v) {
+              sum.length += (mesh.positions[u] - mesh.positions[v]).norm();
+              ++sum.edges;
+            }
+        return sum;
+      },
+      [](Sum a, Sum b) { return Sum{a.length + b.length, a.edges + b.edges}; });
+  return total.edges ? total.length / static_cast<double>(total.edges) : 0.0;
+}
+
+std::vector<std::uint8_t> boundary_vertices(const Mesh& mesh, const Csr& neighbours,
+                                            const Csr& triangles_of_vertex) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint8_t> boundary(n, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      for (std::uint32_t u : neighbours[v]) {
+        int shared = 0;
+        for (std::uint32_t t : triangles_of_vertex[v]) {
+          const Triangle& tri = mesh.triangles[t];
+          shared += (tri[0] == u || tri[1] == u || tri[2] == u);
+        }
+        if (shared == 1) {
+          boundary[v] = 1;
+          break;
+        }
+      }
+    }
+  });
+  return boundary;
+}
+
+}  // namespace sherd

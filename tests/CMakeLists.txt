@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per stage or module; meshes are generated in the tests.
+function(sherd_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE sherd sherd_groundtruth GTest::gtest GTest::gtest_main TBB::tbb
+                        fmt::fmt nlohmann_json::nlohmann_json sherd_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SHERD_CLI="$<TARGET_FILE:sherd_cli>"
+    SHERD_REAL_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB SHERD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${SHERD_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  sherd_test(${name})
+endforeach()
