@@ -26,27 +26,29 @@ target_compile_options(sherd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 # The algorithms and their I/O. One stage per source file.
 # Sources are globbed per folder so that adding a stage is adding a file.
 file(GLOB SHERD_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp)
-add_library(sherd ${SHERD_CORE_SOURCES})
-add_library(sherd::sherd ALIAS sherd)
-target_compile_features(sherd PUBLIC cxx_std_20)
-target_include_directories(sherd PUBLIC
+# The target is sherd_core (the file build/sherd is the CLI); others use sherd::sherd.
+add_library(sherd_core STATIC ${SHERD_CORE_SOURCES})
+add_library(sherd::sherd ALIAS sherd_core)
+set_target_properties(sherd_core PROPERTIES OUTPUT_NAME sherd EXPORT_NAME sherd POSITION_INDEPENDENT_CODE ON)
+target_compile_features(sherd_core PUBLIC cxx_std_20)
+target_include_directories(sherd_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(sherd PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(sherd_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:sherd_warnings>)
 
 # Ground truth: the synthetic fragment generator (OpenVDB iso-surfacing) and
 # the evaluator. Kept out of the core library so that users of the segmenter
 # do not link OpenVDB.
 file(GLOB SHERD_GROUNDTRUTH_SOURCES CONFIGURE_DEPENDS src/synth/*.cpp src/eval/*.cpp)
-add_library(sherd_groundtruth ${SHERD_GROUNDTRUTH_SOURCES})
-target_link_libraries(sherd_groundtruth PUBLIC sherd PRIVATE OpenVDB::openvdb TBB::tbb fmt::fmt
+add_library(sherd_groundtruth STATIC ${SHERD_GROUNDTRUTH_SOURCES})
+target_link_libraries(sherd_groundtruth PUBLIC sherd::sherd PRIVATE OpenVDB::openvdb TBB::tbb fmt::fmt
                       nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sherd_warnings>)
 
 # The command-line tool, build/sherd.
 file(GLOB SHERD_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(sherd_cli ${SHERD_CLI_SOURCES})
 set_target_properties(sherd_cli PROPERTIES OUTPUT_NAME sherd RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(sherd_cli PRIVATE sherd sherd_groundtruth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(sherd_cli PRIVATE sherd::sherd sherd_groundtruth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
                       CLI11::CLI11 $<BUILD_INTERFACE:sherd_warnings>)
 
 if(SHERD_BUILD_TESTS)
@@ -62,7 +64,8 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS sherd sherd_cli EXPORT sherdTargets)
+install(TARGETS sherd_core EXPORT sherdTargets)
+install(TARGETS sherd_cli)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT sherdTargets NAMESPACE sherd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)
 configure_package_config_file(cmake/sherdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sherdConfig.cmake

@@ -4,12 +4,17 @@ include(GoogleTest)
 # One test program per stage or module; meshes are generated in the tests.
 function(sherd_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE sherd sherd_groundtruth GTest::gtest GTest::gtest_main TBB::tbb
+  target_link_libraries(${name} PRIVATE sherd::sherd GTest::gtest GTest::gtest_main TBB::tbb
                         fmt::fmt nlohmann_json::nlohmann_json sherd_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SHERD_CLI="$<TARGET_FILE:sherd_cli>"
     SHERD_REAL_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real")
+  # Ground-truth tests (synthetic fragments, evaluation, calibration) also
+  # need the generator library; the core tests do not link OpenVDB.
+  if(name MATCHES "^(synth|eval|calibrate|quality)_")
+    target_link_libraries(${name} PRIVATE sherd_groundtruth)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

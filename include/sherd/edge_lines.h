@@ -1,0 +1,41 @@
+// Edge feature lines as polylines (beyond the paper; SPEC "Beyond the paper").
+//
+// Each triangle takes the face most of its corners belong to (three
+// different faces: the smallest id). A mesh edge whose incident triangles
+// carry exactly two faces is a boundary edge between them; boundary edges of
+// one face pair chain into polylines, which break where the chain ends or
+// branches — at junctions, where three or more faces meet. Each line knows
+// its two faces and its kind: `outline` between an original and a fracture
+// face (what reassembly needs most), `fracture_ridge` between two fracture
+// faces, `crease` between two original faces.
+#pragma once
+
+#include "sherd/faces.h"
+
+#include <string_view>
+#include <vector>
+
+namespace sherd {
+
+enum class LineKind : std::uint8_t { outline, fracture_ridge, crease };
+
+[[nodiscard]] std::string_view to_string(LineKind kind);
+
+struct EdgeLine {
+  std::int32_t face_a = 0, face_b = 0;  ///< face_a < face_b
+  LineKind kind = LineKind::crease;
+  bool closed = false;                  ///< first vertex == last vertex
+  double length = 0;                    ///< in the mesh's units
+  std::vector<std::uint32_t> vertices;  ///< mesh vertex ids along the line
+};
+
+/// Majority face of each triangle's corners (-1 when no corner has a face).
+[[nodiscard]] std::vector<std::int32_t> triangle_faces(std::span<const Triangle> triangles,
+                                                       const FaceLabels& labels);
+
+/// The polylines between faces, ordered by (face_a, face_b, first vertex).
+[[nodiscard]] std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_vertex,
+                                               std::span<const std::int32_t> triangle_face,
+                                               std::span<const std::uint8_t> fracture);
+
+}  // namespace sherd

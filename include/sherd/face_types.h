@@ -1,0 +1,39 @@
+// Stage 6, end — original or fracture face (Xun et al. 2015, §4).
+//
+// A face is a fracture face when the share of its rough points (e_{k,r} > ϖ)
+// exceeds τ. Beyond the paper: the share is taken over the face's interior,
+// the vertices at least `seam_rings` rings away from any other face. Along
+// a seam the ball of e_{k,r} reaches over a crease into the neighbouring
+// face, so a crease reads as rough there; counting seams made narrow
+// original faces flip to fracture. A face with no interior (all seam) is
+// judged on all its vertices.
+#pragma once
+
+#include "sherd/faces.h"
+
+#include <vector>
+
+namespace sherd {
+
+struct FaceTypeParams {
+  /// τ, share of rough points above which a face is fracture. Default 0.5.
+  double tau = 0.5;
+  /// Rings along a seam left out of the rough share, the seam itself being
+  /// ring 0 (0 = count every vertex, as the paper). Default chosen by the quality sweep (bench/README.md).
+  int seam_rings = 4;
+};
+
+/// 1 where e_{k,r} > ϖ.
+[[nodiscard]] std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold);
+
+/// Ring distance of every vertex from the nearest vertex of another face,
+/// capped at `cap` (0 for a vertex with a neighbour in another face).
+[[nodiscard]] std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours,
+                                                      int cap);
+
+/// 1 for every fracture face.
+[[nodiscard]] std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
+                                                       std::span<const std::uint8_t> rough,
+                                                       const FaceTypeParams& params = {});
+
+}  // namespace sherd

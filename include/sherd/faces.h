@@ -1,0 +1,29 @@
+// A segmentation of the mesh vertices into faces (facets), and the small
+// per-face quantities several stages share.
+#pragma once
+
+#include "sherd/mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sherd {
+
+/// Face id per vertex, 0..count-1, or -1 for a vertex no triangle uses.
+struct FaceLabels {
+  std::vector<std::int32_t> face_of_vertex;
+  std::int32_t count = 0;
+};
+
+/// Renumbers face ids to 0..count-1 in order of their smallest vertex, so
+/// that results do not depend on the history of merges.
+void compact_labels(FaceLabels& labels);
+
+/// The vertices of every face, as CSR rows in ascending vertex order.
+[[nodiscard]] Csr face_vertices(const FaceLabels& labels);
+
+/// Unit mean normal of every face: the normalised sum of its vertex normals
+/// (the paper's n_S).
+[[nodiscard]] std::vector<Vec3> face_normals(const FaceLabels& labels, std::span<const Vec3> vertex_normals);
+
+}  // namespace sherd

@@ -1,0 +1,45 @@
+// Stage 7 — merging faces (Xun et al. 2015, §5 and the cylinder rule of §6).
+//
+// Union–find with union by rank and path compression; passes repeat until
+// one merges nothing:
+//  a. adjacent faces of the same type whose normals differ by less than γ;
+//  b. a fracture face whose only neighbouring face is one fracture face;
+//  c. cylinder rule: adjacent original faces A, B whose seam (vertices of A
+//     with a neighbour in B, plus those of B with a neighbour in A) is
+//     smooth — its share of non-rough points exceeds ρ — are one curved
+//     surface. A natural break never forms a cylinder, so only original
+//     faces merge this way.
+// Candidates are taken best first (smallest normal angle, then ids), so the
+// result is deterministic.
+#pragma once
+
+#include "sherd/faces.h"
+
+#include <vector>
+
+namespace sherd {
+
+struct MergingParams {
+  /// γ, largest normal angle in degrees for rule a (no value in the paper).
+  /// Default chosen by the quality sweep (bench/README.md).
+  double gamma = 20.0;
+  /// ρ, share of non-rough seam points above which rule c merges (no value
+  /// in the paper). Default chosen by the quality sweep (bench/README.md).
+  double rho = 0.9;
+  bool similar_normals = true;  ///< rule a on/off (for ablations)
+  bool enclosed_fracture = true;///< rule b on/off
+  bool cylinder_rule = true;    ///< rule c on/off
+};
+
+struct MergeResult {
+  FaceLabels labels;                   ///< compacted
+  std::vector<std::uint8_t> fracture;  ///< per merged face
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0;
+};
+
+/// Merges `labels` (with `fracture` per face) by rules a–c.
+[[nodiscard]] MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
+                                      std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                                      std::span<const std::uint8_t> rough, const MergingParams& params = {});
+
+}  // namespace sherd

@@ -1,0 +1,91 @@
+// The whole method: stages 1–8 of SPEC, each a public function of its own
+// header, called in order.
+//
+// `prepare` computes everything that depends only on the mesh, the smoothing
+// and the ball radius (adjacency, smoothed positions, normals, seed order,
+// roughness). `segment` runs the parameter-dependent rest on a prepared mesh,
+// so parameter sweeps and calibration prepare once and segment many times.
+#pragma once
+
+#include "sherd/descriptors.h"
+#include "sherd/edge_lines.h"
+#include "sherd/face_types.h"
+#include "sherd/faces.h"
+#include "sherd/merging.h"
+#include "sherd/noise_faces.h"
+#include "sherd/region_growing.h"
+#include "sherd/rough_threshold.h"
+#include "sherd/roughness.h"
+#include "sherd/smoothing.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sherd {
+
+/// Every parameter of the method, grouped by stage.
+struct SegmentParams {
+  SmoothingParams smoothing;
+  RegionGrowingParams growing;
+  NoiseFaceParams noise;
+  RoughnessParams roughness;
+  RoughThresholdParams threshold;
+  FaceTypeParams face_types;
+  MergingParams merging;
+};
+
+/// Wall-clock seconds per stage, in the order they ran.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+/// The mesh with everything the parameter-dependent stages read.
+struct PreparedMesh {
+  Mesh mesh;
+  Csr neighbours;
+  Csr triangles_of_vertex;
+  double mean_edge = 0;              ///< ℓ
+  SmoothingParams smoothing;         ///< what `smoothed` was made with
+  RoughnessParams roughness_params;  ///< what `roughness` was made with
+  std::vector<Vec3> smoothed;        ///< stage 1
+  std::vector<Vec3> normals;         ///< stage 2, of the smoothed mesh
+  std::vector<std::uint32_t> seeds;  ///< stage 3
+  std::vector<float> bending;        ///< e_k·ℓ²
+  std::vector<float> roughness;      ///< e_{k,r}
+  StageTimings timings;
+};
+
+struct SegmentResult {
+  FaceLabels labels;                       ///< final faces per vertex
+  std::vector<std::uint8_t> fracture;      ///< per face
+  std::vector<float> roughness;            ///< per vertex: e_{k,r}
+  std::vector<std::uint8_t> rough;         ///< per vertex: e_{k,r} > ϖ
+  std::vector<std::uint8_t> edge;          ///< per vertex: edge point
+  std::vector<std::int32_t> triangle_face; ///< per triangle: majority face
+  std::vector<EdgeLine> lines;
+  std::vector<FaceDescriptor> faces;
+  RoughThreshold threshold;
+  std::int32_t grown_faces = 0;            ///< after region growing
+  std::size_t noise_faces_merged = 0;
+  std::int32_t faces_before_merging = 0;
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0;
+  std::vector<std::string> warnings;
+  StageTimings timings;
+};
+
+/// Stages 0–3 and 6 (adjacency, smoothing, normals, seed order, roughness).
+[[nodiscard]] PreparedMesh prepare(Mesh mesh, const SmoothingParams& smoothing = {},
+                                   const RoughnessParams& roughness = {});
+
+/// Stages 4–8 on a prepared mesh. `params.smoothing` and `params.roughness`
+/// must be those `prepared` was made with.
+/// \throw InvalidParams when they are not, or a parameter is out of range.
+[[nodiscard]] SegmentResult segment(const PreparedMesh& prepared, const SegmentParams& params = {});
+
+/// prepare + segment.
+[[nodiscard]] SegmentResult segment(Mesh mesh, const SegmentParams& params = {});
+
+/// Checks every parameter's range.
+/// \throw InvalidParams naming the first parameter out of range.
+void validate(const SegmentParams& params);
+
+}  // namespace sherd

@@ -1,0 +1,47 @@
+#include "sherd/descriptors.h"
+
+#include <algorithm>
+
+namespace sherd {
+
+std::vector<FaceDescriptor> describe_faces(const Mesh& mesh, const FaceLabels& labels,
+                                           std::span<const std::uint8_t> fracture,
+                                           std::span<const std::int32_t> triangle_face,
+                                           std::span<const float> roughness, std::span<const EdgeLine> lines) {
+  std::vector<FaceDescriptor> faces(labels.count);
+  std::vector<Vec3> weighted_normal(labels.count, Vec3::Zero());
+  for (std::int32_t f = 0; f < labels.count; ++f) {
+    faces[f].id = f;
+    faces[f].fracture = fracture[f] != 0;
+  }
+  for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
+    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) {
+      faces[f].vertex_count += 1;
+      faces[f].mean_roughness += roughness[v];
+    }
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::int32_t f = triangle_face[t];
+    if (f < 0) continue;
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3 cross =
+        (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+    faces[f].area += 0.5 * cross.norm();
+    weighted_normal[f] += cross;
+  }
+  for (const EdgeLine& line : lines) {
+    for (auto [f, g] : {std::pair{line.face_a, line.face_b}, std::pair{line.face_b, line.face_a}}) {
+      faces[f].boundary_length += line.length;
+      faces[f].neighbours.push_back(g);
+    }
+  }
+  for (std::int32_t f = 0; f < labels.count; ++f) {
+    FaceDescriptor& d = faces[f];
+    if (d.vertex_count) d.mean_roughness /= static_cast<double>(d.vertex_count);
+    d.mean_normal = weighted_normal[f].normalized();
+    std::sort(d.neighbours.begin(), d.neighbours.end());
+    d.neighbours.erase(std::unique(d.neighbours.begin(), d.neighbours.end()), d.neighbours.end());
+  }
+  return faces;
+}
+
+}  // namespace sherd

@@ -1,0 +1,160 @@
+#include "sherd/edge_lines.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace sherd {
+namespace {
+
+struct BoundaryEdge {
+  std::uint64_t pair;  ///< (face_a << 32) | face_b
+  std::uint32_t v, u;  ///< v < u
+  bool operator<(const BoundaryEdge& o) const { return std::tie(pair, v, u) < std::tie(o.pair, o.v, o.u); }
+};
+
+/// Mesh edges whose incident triangles carry exactly two faces.
+std::vector<BoundaryEdge> boundary_edges(const Mesh& mesh, const Csr& triangles_of_vertex,
+                                         std::span<const std::int32_t> triangle_face) {
+  std::vector<BoundaryEdge> edges;
+  std::vector<std::pair<std::uint32_t, std::int32_t>> around;  // (other corner, face)
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    around.clear();
+    for (std::uint32_t t : triangles_of_vertex[v])
+      for (std::uint32_t u : mesh.triangles[t])
+        if (u > v) around.emplace_back(u, triangle_face[t]);
+    std::sort(around.begin(), around.end());
+    for (std::size_t i = 0; i < around.size();) {
+      std::size_t j = i;
+      std::int32_t first = -1, second = -1;
+      bool more = false;
+      for (; j < around.size() && around[j].first == around[i].first; ++j) {
+        const std::int32_t f = around[j].second;
+        if (f < 0 || f == first || f == second) continue;
+        if (first < 0) first = f;
+        else if (second < 0) second = f;
+        else more = true;
+      }
+      if (second >= 0 && !more) {
+        const auto [a, b] = std::minmax(first, second);
+        edges.push_back({(std::uint64_t(a) << 32) | std::uint32_t(b), v, around[i].first});
+      }
+      i = j;
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+/// 1 where triangles of three or more faces meet.
+std::vector<std::uint8_t> junctions(const Mesh& mesh, const Csr& triangles_of_vertex,
+                                    std::span<const std::int32_t> triangle_face) {
+  std::vector<std::uint8_t> junction(mesh.vertex_count(), 0);
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    std::int32_t first = -1, second = -1;
+    for (std::uint32_t t : triangles_of_vertex[v]) {
+      const std::int32_t f = triangle_face[t];
+      if (f < 0 || f == first || f == second) continue;
+      if (first < 0) first = f;
+      else if (second < 0) second = f;
+      else {
+        junction[v] = 1;
+        break;
+      }
+    }
+  }
+  return junction;
+}
+
+LineKind kind_of(bool fracture_a, bool fracture_b) {
+  if (fracture_a != fracture_b) return LineKind::outline;
+  return fracture_a ? LineKind::fracture_ridge : LineKind::crease;
+}
+
+}  // namespace
+
+std::string_view to_string(LineKind kind) {
+  switch (kind) {
+    case LineKind::outline: return "outline";
+    case LineKind::fracture_ridge: return "fracture_ridge";
+    case LineKind::crease: return "crease";
+  }
+  return "crease";
+}
+
+std::vector<std::int32_t> triangle_faces(std::span<const Triangle> triangles, const FaceLabels& labels) {
+  std::vector<std::int32_t> face(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const std::int32_t a = labels.face_of_vertex[triangles[t][0]];
+    const std::int32_t b = labels.face_of_vertex[triangles[t][1]];
+    const std::int32_t c = labels.face_of_vertex[triangles[t][2]];
+    if (a == b || a == c) face[t] = a;
+    else if (b == c) face[t] = b;
+    else face[t] = std::min({a, b, c});
+  }
+  return face;
+}
+
+std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_vertex,
+                                 std::span<const std::int32_t> triangle_face,
+                                 std::span<const std::uint8_t> fracture) {
+  const auto edges = boundary_edges(mesh, triangles_of_vertex, triangle_face);
+  const auto junction = junctions(mesh, triangles_of_vertex, triangle_face);
+  std::vector<EdgeLine> lines;
+  // Per face pair: incidence lists of its edges at each vertex, then walks
+  // from every end or junction, then the closed loops that remain.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> incidence;  // (vertex, edge index)
+  std::vector<std::uint8_t> used;
+  for (std::size_t first = 0; first < edges.size();) {
+    std::size_t last = first;
+    while (last < edges.size() && edges[last].pair == edges[first].pair) ++last;
+    const auto group = std::span(edges).subspan(first, last - first);
+    incidence.clear();
+    for (std::uint32_t e = 0; e < group.size(); ++e) {
+      incidence.emplace_back(group[e].v, e);
+      incidence.emplace_back(group[e].u, e);
+    }
+    std::sort(incidence.begin(), incidence.end());
+    const auto incident = [&](std::uint32_t v) {
+      auto lo = std::lower_bound(incidence.begin(), incidence.end(), std::pair{v, 0u});
+      auto hi = std::lower_bound(lo, incidence.end(), std::pair{v + 1, 0u});
+      return std::span(lo, hi);
+    };
+    const auto is_stop = [&](std::uint32_t v) { return junction[v] || incident(v).size() != 2; };
+    used.assign(group.size(), 0);
+    const auto a = static_cast<std::int32_t>(group[0].pair >> 32);
+    const auto b = static_cast<std::int32_t>(group[0].pair & 0xffffffffu);
+    const auto walk = [&](std::uint32_t start, std::uint32_t edge) {
+      EdgeLine line{a, b, kind_of(fracture[a], fracture[b]), false, 0, {start}};
+      std::uint32_t v = start;
+      for (;;) {
+        used[edge] = 1;
+        const std::uint32_t next = group[edge].v == v ? group[edge].u : group[edge].v;
+        line.length += (mesh.positions[next] - mesh.positions[v]).norm();
+        line.vertices.push_back(next);
+        v = next;
+        if (v == start) {
+          line.closed = true;
+          break;
+        }
+        if (is_stop(v)) break;
+        const auto around = incident(v);
+        const auto it = std::find_if(around.begin(), around.end(), [&](const auto& p) { return !used[p.second]; });
+        if (it == around.end()) break;
+        edge = it->second;
+      }
+      lines.push_back(std::move(line));
+    };
+    for (std::size_t i = 0; i < incidence.size(); ++i) {
+      const auto [v, e] = incidence[i];
+      if (!used[e] && is_stop(v)) walk(v, e);
+    }
+    for (std::size_t i = 0; i < incidence.size(); ++i) {
+      const auto [v, e] = incidence[i];
+      if (!used[e]) walk(v, e);
+    }
+    first = last;
+  }
+  return lines;
+}
+
+}  // namespace sherd

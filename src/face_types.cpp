@@ -1,0 +1,66 @@
+#include "sherd/face_types.h"
+
+#include <algorithm>
+
+namespace sherd {
+
+std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold) {
+  std::vector<std::uint8_t> rough(roughness.size());
+  for (std::size_t v = 0; v < roughness.size(); ++v) rough[v] = roughness[v] > threshold;
+  return rough;
+}
+
+std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours, int cap) {
+  const std::size_t n = labels.face_of_vertex.size();
+  const auto limit = static_cast<std::uint8_t>(std::clamp(cap, 0, 255));
+  std::vector<std::uint8_t> distance(n, limit);
+  std::vector<std::uint32_t> front, next;
+  for (std::uint32_t v = 0; v < n; ++v)
+    for (std::uint32_t u : neighbours[v])
+      if (labels.face_of_vertex[u] != labels.face_of_vertex[v]) {
+        distance[v] = 0;
+        front.push_back(v);
+        break;
+      }
+  // Breadth first from the seam, staying inside each vertex's own face.
+  for (std::uint8_t ring = 1; ring < limit && !front.empty(); ++ring) {
+    next.clear();
+    for (std::uint32_t v : front)
+      for (std::uint32_t u : neighbours[v])
+        if (distance[u] > ring && labels.face_of_vertex[u] == labels.face_of_vertex[v]) {
+          distance[u] = ring;
+          next.push_back(u);
+        }
+    front.swap(next);
+  }
+  return distance;
+}
+
+std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
+                                         std::span<const std::uint8_t> rough, const FaceTypeParams& params) {
+  const auto distance = seam_distance(labels, neighbours, params.seam_rings);
+  struct Tally {
+    std::size_t rough = 0, total = 0, interior_rough = 0, interior = 0;
+  };
+  std::vector<Tally> tally(labels.count);
+  for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v) {
+    const std::int32_t f = labels.face_of_vertex[v];
+    if (f < 0) continue;
+    tally[f].total += 1;
+    tally[f].rough += rough[v];
+    if (distance[v] >= params.seam_rings) {
+      tally[f].interior += 1;
+      tally[f].interior_rough += rough[v];
+    }
+  }
+  std::vector<std::uint8_t> fracture(labels.count);
+  for (std::int32_t f = 0; f < labels.count; ++f) {
+    const Tally& t = tally[f];
+    const double share = t.interior ? static_cast<double>(t.interior_rough) / static_cast<double>(t.interior)
+                                    : static_cast<double>(t.rough) / static_cast<double>(std::max<std::size_t>(t.total, 1));
+    fracture[f] = share > params.tau;
+  }
+  return fracture;
+}
+
+}  // namespace sherd

@@ -1,0 +1,41 @@
+#include "sherd/faces.h"
+
+#include <limits>
+
+namespace sherd {
+
+void compact_labels(FaceLabels& labels) {
+  std::int32_t largest = -1;
+  for (std::int32_t f : labels.face_of_vertex) largest = std::max(largest, f);
+  std::vector<std::int32_t> renumber(static_cast<std::size_t>(largest + 1), -1);
+  std::int32_t next = 0;
+  for (std::int32_t& f : labels.face_of_vertex) {
+    if (f < 0) continue;
+    if (renumber[f] < 0) renumber[f] = next++;
+    f = renumber[f];
+  }
+  labels.count = next;
+}
+
+Csr face_vertices(const FaceLabels& labels) {
+  Csr csr;
+  csr.offsets.assign(static_cast<std::size_t>(labels.count) + 1, 0);
+  for (std::int32_t f : labels.face_of_vertex)
+    if (f >= 0) ++csr.offsets[f + 1];
+  for (std::int32_t f = 0; f < labels.count; ++f) csr.offsets[f + 1] += csr.offsets[f];
+  csr.items.resize(csr.offsets.back());
+  std::vector<std::uint32_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
+  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v)
+    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) csr.items[cursor[f]++] = v;
+  return csr;
+}
+
+std::vector<Vec3> face_normals(const FaceLabels& labels, std::span<const Vec3> vertex_normals) {
+  std::vector<Vec3> sums(static_cast<std::size_t>(labels.count), Vec3::Zero());
+  for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
+    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) sums[f] += vertex_normals[v];
+  for (Vec3& s : sums) s.normalize();
+  return sums;
+}
+
+}  // namespace sherd

@@ -1,0 +1,88 @@
+#include "sherd/io/params_json.h"
+
+#include "sherd/errors.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace sherd {
+namespace {
+
+/// Visits every parameter as (name, reference), the one list that both
+/// directions and the CLI flags share.
+template <class Params, class Visit>
+void for_each_param(Params& p, Visit&& visit) {
+  visit("smoothing_iterations", p.smoothing.iterations);
+  visit("omega", p.growing.omega);
+  visit("beta", p.growing.beta);
+  visit("noise_face_size", p.noise.min_vertices);
+  visit("ball_radius", p.roughness.ball_radius);
+  visit("roughness_floor", p.threshold.log_floor);
+  visit("roughness_threshold_min", p.threshold.minimum);
+  visit("roughness_threshold_max", p.threshold.maximum);
+  visit("tau", p.face_types.tau);
+  visit("seam_rings", p.face_types.seam_rings);
+  visit("gamma", p.merging.gamma);
+  visit("rho", p.merging.rho);
+  visit("merge_similar", p.merging.similar_normals);
+  visit("merge_enclosed", p.merging.enclosed_fracture);
+  visit("cylinder_rule", p.merging.cylinder_rule);
+}
+
+}  // namespace
+
+nlohmann::json params_to_json(const SegmentParams& params) {
+  nlohmann::json json = nlohmann::json::object();
+  for_each_param(params, [&](const char* name, const auto& value) { json[name] = value; });
+  json["roughness_threshold"] = params.threshold.fixed ? nlohmann::json(*params.threshold.fixed) : nlohmann::json("auto");
+  return json;
+}
+
+void params_from_json(const nlohmann::json& json, SegmentParams& params) {
+  if (!json.is_object()) throw InvalidParams("parameters must be a JSON object");
+  for (const auto& [key, value] : json.items()) {
+    bool known = false;
+    if (key == "roughness_threshold") {
+      known = true;
+      if (value.is_string() && value.get<std::string>() == "auto") params.threshold.fixed.reset();
+      else if (value.is_number()) params.threshold.fixed = value.get<double>();
+      else throw InvalidParams("roughness_threshold must be a number or \"auto\"");
+    }
+    for_each_param(params, [&](const char* name, auto& field) {
+      if (key != name) return;
+      known = true;
+      using T = std::decay_t<decltype(field)>;
+      const bool ok = std::is_same_v<T, bool> ? value.is_boolean()
+                      : std::is_integral_v<T> ? value.is_number_integer()
+                                              : value.is_number();
+      if (!ok) throw InvalidParams(fmt::format("parameter {} has the wrong type ({})", key, value.type_name()));
+      field = value.get<T>();
+    });
+    // Keys a report carries beside the parameters are ignored, not errors.
+    if (!known && key != "roughness_threshold_used") throw InvalidParams(fmt::format("unknown parameter {}", key));
+  }
+}
+
+SegmentParams read_params_file(const std::filesystem::path& path, SegmentParams defaults) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path, "cannot open parameters file");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput(path, fmt::format("not valid JSON ({})", e.what()));
+  }
+  // A full report (sherd segment's NAME.json) holds them under "parameters".
+  if (json.is_object() && json.contains("parameters")) json = json["parameters"];
+  try {
+    params_from_json(json, defaults);
+    validate(defaults);
+  } catch (const InvalidParams& e) {
+    throw InvalidInput(path, e.what());
+  }
+  return defaults;
+}
+
+}  // namespace sherd

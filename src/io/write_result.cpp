@@ -1,0 +1,144 @@
+#include "sherd/io/write_result.h"
+
+#include "sherd/io/params_json.h"
+#include "sherd/io/write_mesh.h"
+
+#include <cmath>
+
+namespace sherd {
+namespace {
+
+/// HSV (h in turns, s, v in [0,1]) to 8-bit RGB.
+std::array<std::uint8_t, 3> hsv(double h, double s, double v) {
+  h = (h - std::floor(h)) * 6;
+  const int sector = static_cast<int>(h) % 6;
+  const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double r = v, g = t, b = p;
+  switch (sector) {
+    case 1: r = q, g = v, b = p; break;
+    case 2: r = p, g = v, b = t; break;
+    case 3: r = p, g = q, b = v; break;
+    case 4: r = t, g = p, b = v; break;
+    case 5: r = v, g = p, b = q; break;
+    default: break;
+  }
+  const auto byte = [](double x) { return static_cast<std::uint8_t>(std::lround(255 * std::clamp(x, 0.0, 1.0))); };
+  return {byte(r), byte(g), byte(b)};
+}
+
+/// File stem without the last extension: "a/b/frag.ply" → "frag".
+std::string stem_of(const std::filesystem::path& input) { return input.stem().string(); }
+
+}  // namespace
+
+std::array<std::uint8_t, 3> face_colour(std::int32_t face, bool fracture) {
+  if (face < 0) return {40, 40, 40};
+  constexpr double golden = 0.6180339887498949;
+  const double step = std::fmod(face * golden, 1.0);
+  if (fracture) return hsv(-0.02 + 0.13 * step, 0.85, 0.95 - 0.15 * std::fmod(face * 0.37, 1.0));
+  return hsv(0.25 + 0.45 * step, 0.35 + 0.3 * std::fmod(face * 0.71, 1.0), 0.85);
+}
+
+nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const ResultContext& c) {
+  using nlohmann::json;
+  json report;
+  report["sherd_version"] = "0.1.0";
+  report["input"] = c.input.string();
+  json params = params_to_json(c.params);
+  params["roughness_threshold_used"] = r.threshold.value;
+  report["parameters"] = params;
+  report["roughness_threshold"] = {{"value", r.threshold.value},
+                                   {"automatic", r.threshold.automatic},
+                                   {"method", r.threshold.automatic ? "otsu on log10 e_kr, clamped" : "given"},
+                                   {"otsu", r.threshold.otsu},
+                                   {"separability", r.threshold.separability}};
+  report["mesh"] = {{"vertices", mesh.vertex_count()},
+                    {"triangles", mesh.triangle_count()},
+                    {"mean_edge_length", c.mean_edge}};
+  report["cleaning"] = {{"format", c.cleaning.format},
+                        {"file_vertices", c.cleaning.file_vertices},
+                        {"file_faces", c.cleaning.file_faces},
+                        {"welded_vertices", c.cleaning.welded_vertices},
+                        {"dropped_repeated_corner", c.cleaning.dropped_repeated_corner},
+                        {"dropped_zero_area", c.cleaning.dropped_zero_area},
+                        {"unreferenced_vertices", c.cleaning.unreferenced_vertices}};
+  std::size_t fracture_faces = 0;
+  for (auto f : r.fracture) fracture_faces += f;
+  std::array<std::size_t, 3> kinds{};
+  for (const auto& line : r.lines) ++kinds[static_cast<int>(line.kind)];
+  report["summary"] = {{"faces", r.labels.count},
+                       {"fracture_faces", fracture_faces},
+                       {"original_faces", static_cast<std::size_t>(r.labels.count) - fracture_faces},
+                       {"edge_lines", r.lines.size()},
+                       {"outline_lines", kinds[0]},
+                       {"fracture_ridge_lines", kinds[1]},
+                       {"crease_lines", kinds[2]},
+                       {"grown_faces", r.grown_faces},
+                       {"noise_faces_merged", r.noise_faces_merged},
+                       {"faces_before_merging", r.faces_before_merging},
+                       {"similar_merges", r.similar_merges},
+                       {"enclosed_merges", r.enclosed_merges},
+                       {"cylinder_merges", r.cylinder_merges}};
+  json faces = json::array();
+  for (const auto& f : r.faces)
+    faces.push_back({{"id", f.id},
+                     {"type", f.fracture ? "fracture" : "original"},
+                     {"vertices", f.vertex_count},
+                     {"area", f.area},
+                     {"normal", {f.mean_normal.x(), f.mean_normal.y(), f.mean_normal.z()}},
+                     {"mean_roughness", f.mean_roughness},
+                     {"neighbours", f.neighbours},
+                     {"boundary_length", f.boundary_length}});
+  report["faces"] = std::move(faces);
+  json lines = json::array();
+  for (std::size_t i = 0; i < r.lines.size(); ++i) {
+    const auto& line = r.lines[i];
+    lines.push_back({{"id", i},
+                     {"faces", {line.face_a, line.face_b}},
+                     {"kind", to_string(line.kind)},
+                     {"closed", line.closed},
+                     {"length", line.length},
+                     {"vertices", line.vertices}});
+  }
+  report["lines"] = std::move(lines);
+  json timings = json::object();
+  for (const auto& [stage, seconds] : r.timings) timings[stage] = seconds;
+  timings["total"] = c.total_seconds;
+  report["timings_s"] = std::move(timings);
+  report["warnings"] = r.warnings;
+  return report;
+}
+
+std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& outdir, const Mesh& mesh,
+                                                  const SegmentResult& r, const ResultContext& c) {
+  const std::string stem = stem_of(c.input);
+  const std::array<std::filesystem::path, 3> paths{outdir / (stem + ".segmented.ply"), outdir / (stem + ".edges.obj"),
+                                                   outdir / (stem + ".json")};
+  const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint8_t> fracture(n, 0), red(n), green(n), blue(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::int32_t f = r.labels.face_of_vertex[v];
+    fracture[v] = f >= 0 ? r.fracture[f] : 0;
+    const auto rgb = face_colour(f, fracture[v] != 0);
+    red[v] = rgb[0], green[v] = rgb[1], blue[v] = rgb[2];
+  }
+  const PlyVertexProperty properties[] = {
+      {"segment", std::span<const std::int32_t>(r.labels.face_of_vertex)},
+      {"fracture", std::span<const std::uint8_t>(fracture)},
+      {"edge", std::span<const std::uint8_t>(r.edge)},
+      {"roughness", std::span<const float>(r.roughness)},
+      {"red", std::span<const std::uint8_t>(red)},
+      {"green", std::span<const std::uint8_t>(green)},
+      {"blue", std::span<const std::uint8_t>(blue)},
+  };
+  write_ply(paths[0], mesh, properties);
+  std::vector<std::vector<std::uint32_t>> polylines;
+  polylines.reserve(r.lines.size());
+  for (const auto& line : r.lines) polylines.push_back(line.vertices);
+  write_obj_polylines(paths[1], mesh, polylines);
+  const std::string json = result_report(mesh, r, c).dump(1);
+  write_file_atomically(paths[2], [&](std::ostream& out) { out << json << '\n'; });
+  return paths;
+}
+
+}  // namespace sherd

@@ -1,0 +1,179 @@
+#include "sherd/merging.h"
+
+#include "sherd/normals.h"
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace sherd {
+namespace {
+
+/// Disjoint sets over face ids, union by rank with path compression (the
+/// paper's choice, after Galler & Fischer 1964). The surviving root carries
+/// the merged face's normal sum and type.
+class FaceForest {
+ public:
+  FaceForest(std::vector<Vec3> normal_sums, std::span<const std::uint8_t> fracture)
+      : parent_(normal_sums.size()), rank_(normal_sums.size(), 0), normal_sum_(std::move(normal_sums)),
+        fracture_(fracture.begin(), fracture.end()) {
+    std::iota(parent_.begin(), parent_.end(), 0u);
+  }
+  std::uint32_t find(std::uint32_t f) {
+    while (parent_[f] != f) {
+      parent_[f] = parent_[parent_[f]];
+      f = parent_[f];
+    }
+    return f;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (rank_[a] < rank_[b]) std::swap(a, b);
+    parent_[b] = a;
+    if (rank_[a] == rank_[b]) ++rank_[a];
+    normal_sum_[a] += normal_sum_[b];
+  }
+  [[nodiscard]] Vec3 normal(std::uint32_t root) const { return normal_sum_[root].normalized(); }
+  [[nodiscard]] bool fracture(std::uint32_t root) const { return fracture_[root] != 0; }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint8_t> rank_;
+  std::vector<Vec3> normal_sum_;
+  std::vector<std::uint8_t> fracture_;
+};
+
+/// Two adjacent merged faces (roots a < b) and their seam.
+struct Seam {
+  std::uint32_t a, b;
+  std::uint32_t vertices = 0;  ///< seam vertices on both sides
+  std::uint32_t smooth = 0;    ///< of which not rough
+};
+
+/// Every pair of adjacent merged faces with its seam, sorted by (a, b).
+std::vector<Seam> current_seams(const FaceLabels& labels, const Csr& neighbours,
+                                std::span<const std::uint8_t> rough, FaceForest& forest) {
+  // One entry per (pair, seam vertex): a vertex counts once per other face
+  // it touches, however many neighbours it has there.
+  std::vector<std::tuple<std::uint64_t, std::uint32_t>> entries;
+  std::vector<std::uint32_t> touched;
+  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v) {
+    if (labels.face_of_vertex[v] < 0) continue;
+    const std::uint32_t own = forest.find(labels.face_of_vertex[v]);
+    touched.clear();
+    for (std::uint32_t u : neighbours[v]) {
+      if (labels.face_of_vertex[u] < 0) continue;
+      const std::uint32_t other = forest.find(labels.face_of_vertex[u]);
+      if (other != own && std::find(touched.begin(), touched.end(), other) == touched.end())
+        touched.push_back(other);
+    }
+    for (std::uint32_t other : touched) {
+      const auto [a, b] = std::minmax(own, other);
+      entries.emplace_back((std::uint64_t{a} << 32) | b, v);
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  std::vector<Seam> seams;
+  for (const auto& [key, v] : entries) {
+    if (seams.empty() || ((std::uint64_t{seams.back().a} << 32) | seams.back().b) != key)
+      seams.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), 0, 0});
+    seams.back().vertices += 1;
+    seams.back().smooth += rough[v] ? 0 : 1;
+  }
+  return seams;
+}
+
+/// Merges the pairs accepted by `accept`, smallest normal angle first,
+/// re-checking each against the faces as merged so far. Returns the count.
+template <class Accept>
+std::size_t merge_best_first(std::span<const Seam> seams, FaceForest& forest, Accept accept) {
+  std::vector<std::tuple<float, std::uint32_t, std::uint32_t, std::size_t>> candidates;
+  for (std::size_t i = 0; i < seams.size(); ++i) {
+    const Seam& s = seams[i];
+    if (accept(s, forest.normal(s.a), forest.normal(s.b)))
+      candidates.emplace_back(angle_degrees(forest.normal(s.a), forest.normal(s.b)), s.a, s.b, i);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::size_t merged = 0;
+  for (const auto& [angle, a, b, index] : candidates) {
+    const std::uint32_t ra = forest.find(a), rb = forest.find(b);
+    if (ra == rb) continue;
+    // A side that grew in this pass has a new normal: check again, with the
+    // seam statistics of the original pair.
+    Seam now = seams[index];
+    now.a = ra;
+    now.b = rb;
+    if ((ra != a || rb != b) && !accept(now, forest.normal(ra), forest.normal(rb))) continue;
+    forest.unite(ra, rb);
+    ++merged;
+  }
+  return merged;
+}
+
+}  // namespace
+
+MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
+                        std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                        std::span<const std::uint8_t> rough, const MergingParams& params) {
+  std::vector<Vec3> sums(labels.count, Vec3::Zero());
+  for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
+    if (labels.face_of_vertex[v] >= 0) sums[labels.face_of_vertex[v]] += vertex_normals[v];
+  FaceForest forest(std::move(sums), fracture);
+  MergeResult result;
+  const auto gamma = static_cast<float>(params.gamma);
+
+  for (;;) {
+    auto seams = current_seams(labels, neighbours, rough, forest);
+    if (params.similar_normals) {
+      const std::size_t m = merge_best_first(seams, forest, [&](const Seam& s, const Vec3& na, const Vec3& nb) {
+        return forest.fracture(forest.find(s.a)) == forest.fracture(forest.find(s.b)) && angle_degrees(na, nb) < gamma;
+      });
+      result.similar_merges += m;
+      if (m) continue;
+    }
+    if (params.enclosed_fracture) {
+      // Neighbour count per root from the sorted seam list.
+      std::vector<std::uint32_t> degree(labels.count, 0), only(labels.count, 0);
+      for (const Seam& s : seams) {
+        ++degree[s.a], only[s.a] = s.b;
+        ++degree[s.b], only[s.b] = s.a;
+      }
+      std::size_t m = 0;
+      for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f) {
+        if (degree[f] != 1 || forest.find(f) != f || !forest.fracture(f)) continue;
+        const std::uint32_t g = forest.find(only[f]);
+        if (g != f && forest.fracture(g)) {
+          forest.unite(f, g);
+          ++m;
+        }
+      }
+      result.enclosed_merges += m;
+      if (m) continue;
+    }
+    if (params.cylinder_rule) {
+      const std::size_t m = merge_best_first(seams, forest, [&](const Seam& s, const Vec3&, const Vec3&) {
+        return !forest.fracture(forest.find(s.a)) && !forest.fracture(forest.find(s.b)) &&
+               static_cast<double>(s.smooth) > params.rho * static_cast<double>(s.vertices);
+      });
+      result.cylinder_merges += m;
+      if (m) continue;
+    }
+    break;
+  }
+
+  result.labels = labels;
+  for (std::int32_t& f : result.labels.face_of_vertex)
+    if (f >= 0) f = static_cast<std::int32_t>(forest.find(f));
+  // Types follow the roots; compact keeps the first-vertex order.
+  std::vector<std::uint8_t> root_type(labels.count);
+  for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f) root_type[f] = forest.fracture(forest.find(f));
+  std::vector<std::int32_t> before = result.labels.face_of_vertex;
+  compact_labels(result.labels);
+  result.fracture.assign(result.labels.count, 0);
+  for (std::size_t v = 0; v < before.size(); ++v)
+    if (before[v] >= 0) result.fracture[result.labels.face_of_vertex[v]] = root_type[before[v]];
+  return result;
+}
+
+}  // namespace sherd

@@ -1,0 +1,126 @@
+#include "sherd/pipeline.h"
+
+#include "sherd/edge_points.h"
+#include "sherd/errors.h"
+#include "sherd/normals.h"
+#include "sherd/seed_order.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+namespace sherd {
+namespace {
+
+/// Runs `stage`, appending its wall time to `timings` under `name`.
+template <class Stage>
+auto timed(StageTimings& timings, const char* name, Stage&& stage) {
+  const auto start = std::chrono::steady_clock::now();
+  auto finish = [&] {
+    timings.emplace_back(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
+  if constexpr (std::is_void_v<decltype(stage())>) {
+    stage();
+    finish();
+  } else {
+    auto result = stage();
+    finish();
+    return result;
+  }
+}
+
+void require(bool ok, const char* what) {
+  if (!ok) throw InvalidParams(what);
+}
+
+}  // namespace
+
+void validate(const SegmentParams& p) {
+  require(p.smoothing.iterations >= 0 && p.smoothing.iterations <= 1000, "smoothing iterations must be in 0..1000");
+  require(p.growing.omega >= 0 && p.growing.omega <= 1, "omega must be in [0, 1]");
+  require(p.growing.beta > 0 && p.growing.beta <= 180, "beta must be in (0, 180] degrees");
+  require(p.noise.min_vertices >= 1, "the noise face size K must be at least 1");
+  require(p.roughness.ball_radius > 0 && p.roughness.ball_radius <= 100,
+          "the ball radius must be in (0, 100] mean edge lengths");
+  require(!p.threshold.fixed || *p.threshold.fixed > 0, "the roughness threshold must be positive");
+  require(p.threshold.log_floor > 0 && p.threshold.minimum > 0 && p.threshold.maximum >= p.threshold.minimum,
+          "automatic threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
+  require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
+  require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
+  require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
+  require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
+}
+
+PreparedMesh prepare(Mesh mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
+  PreparedMesh p;
+  p.mesh = std::move(mesh);
+  p.smoothing = smoothing;
+  p.roughness_params = roughness;
+  auto& t = p.timings;
+  timed(t, "adjacency", [&] {
+    p.neighbours = vertex_neighbours(p.mesh);
+    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
+  });
+  p.smoothed = timed(t, "smoothing", [&] {
+    const auto boundary = boundary_vertices(p.mesh, p.neighbours, p.triangles_of_vertex);
+    return laplace_smooth(p.mesh.positions, p.neighbours, boundary, smoothing);
+  });
+  p.normals = timed(t, "normals", [&] { return vertex_normals(p.smoothed, p.mesh.triangles, p.triangles_of_vertex); });
+  p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
+  timed(t, "roughness", [&] {
+    p.bending = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge);
+    p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness);
+  });
+  return p;
+}
+
+SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
+  validate(params);
+  if (params.smoothing.iterations != p.smoothing.iterations ||
+      params.roughness.ball_radius != p.roughness_params.ball_radius)
+    throw InvalidParams("segment: smoothing and ball radius differ from those the mesh was prepared with");
+  SegmentResult r;
+  auto& t = r.timings;
+  FaceLabels grown = timed(t, "region_growing", [&] { return grow_regions(p.normals, p.neighbours, p.seeds, params.growing); });
+  r.grown_faces = grown.count;
+  r.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
+  r.threshold = timed(t, "threshold", [&] { return choose_rough_threshold(p.roughness, params.threshold); });
+  r.roughness = p.roughness;
+  r.rough = rough_points(p.roughness, r.threshold.value);
+  const auto types = timed(t, "face_types", [&] { return classify_faces(grown, p.neighbours, r.rough, params.face_types); });
+  r.faces_before_merging = grown.count;
+  MergeResult merged = timed(t, "merging", [&] {
+    return merge_faces(grown, types, p.normals, p.neighbours, r.rough, params.merging);
+  });
+  r.labels = std::move(merged.labels);
+  r.fracture = std::move(merged.fracture);
+  r.similar_merges = merged.similar_merges;
+  r.enclosed_merges = merged.enclosed_merges;
+  r.cylinder_merges = merged.cylinder_merges;
+  timed(t, "edges", [&] {
+    r.edge = edge_points(r.labels, p.neighbours);
+    r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
+    r.lines = edge_lines(p.mesh, p.triangles_of_vertex, r.triangle_face, r.fracture);
+    r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, p.roughness, r.lines);
+  });
+
+  std::size_t fracture_faces = 0;
+  for (auto f : r.fracture) fracture_faces += f;
+  if (p.mesh.vertex_count() < 100)
+    r.warnings.push_back(fmt::format("tiny mesh ({} vertices): faces and roughness are unreliable", p.mesh.vertex_count()));
+  if (r.labels.count == 1) r.warnings.push_back("the whole mesh is one face");
+  if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
+  else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
+  return r;
+}
+
+SegmentResult segment(Mesh mesh, const SegmentParams& params) {
+  validate(params);
+  PreparedMesh prepared = prepare(std::move(mesh), params.smoothing, params.roughness);
+  SegmentResult result = segment(prepared, params);
+  result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
+  return result;
+}
+
+}  // namespace sherd

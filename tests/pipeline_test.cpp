@@ -1,0 +1,111 @@
+// The whole method on shapes whose faces are known: a box has six original
+// faces and twelve crease lines, a tube's curved walls stay one face each
+// (the cylinder rule), a box with one rough side has exactly that side as
+// fracture face and its outline as `outline` lines.
+#include "sherd/pipeline.h"
+
+#include "sherd/errors.h"
+
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace sherd {
+namespace {
+
+std::size_t count_fracture(const SegmentResult& r) {
+  std::size_t n = 0;
+  for (auto f : r.fracture) n += f;
+  return n;
+}
+
+std::size_t count_kind(const SegmentResult& r, LineKind kind) {
+  std::size_t n = 0;
+  for (const auto& line : r.lines) n += line.kind == kind;
+  return n;
+}
+
+/// Share of vertices whose face is the majority face of their true patch,
+/// with each true patch mapped to a different face.
+double agreement(const SegmentResult& r, const std::vector<int>& patch, int patches) {
+  std::vector<std::map<int, int>> votes(patches);
+  for (std::size_t v = 0; v < patch.size(); ++v) ++votes[patch[v]][r.labels.face_of_vertex[v]];
+  std::size_t agree = 0;
+  std::set<int> used;
+  for (const auto& vote : votes) {
+    auto best = std::max_element(vote.begin(), vote.end(), [](auto& a, auto& b) { return a.second < b.second; });
+    if (!used.insert(best->first).second) return 0;
+    agree += best->second;
+  }
+  return double(agree) / double(patch.size());
+}
+
+TEST(Pipeline, BoxHasSixOriginalFacesAndTwelveCreases) {
+  auto builder = test::box(2.0, 1.5, 1.0, 0.04);
+  const auto patch = builder.patch_of_vertex();
+  const SegmentResult r = segment(std::move(builder.mesh()));
+  EXPECT_EQ(r.labels.count, 6);
+  EXPECT_EQ(count_fracture(r), 0u);
+  EXPECT_EQ(r.lines.size(), 12u);
+  EXPECT_EQ(count_kind(r, LineKind::crease), 12u);
+  EXPECT_GT(agreement(r, patch, 6), 0.97);
+}
+
+TEST(Pipeline, TubeWallsStayOneFaceEach) {
+  auto builder = test::tube(1.0, 0.75, 1.2, 160);
+  const auto patch = builder.patch_of_vertex();
+  const SegmentResult r = segment(std::move(builder.mesh()));
+  EXPECT_EQ(r.labels.count, 4);
+  EXPECT_EQ(count_fracture(r), 0u);
+  EXPECT_GT(agreement(r, patch, 4), 0.95);
+}
+
+TEST(Pipeline, TubeSplitsWithoutCylinderRule) {
+  auto builder = test::tube(1.0, 0.75, 1.2, 160);
+  SegmentParams params;
+  params.merging.cylinder_rule = false;
+  const SegmentResult r = segment(std::move(builder.mesh()), params);
+  EXPECT_GT(r.labels.count, 4);
+}
+
+TEST(Pipeline, RoughTopIsTheOneFractureFace) {
+  auto builder = test::box_with_rough_top(2.0, 1.5, 1.0, 0.04, 0.35);
+  const auto patch = builder.patch_of_vertex();
+  const SegmentResult r = segment(std::move(builder.mesh()));
+  ASSERT_EQ(count_fracture(r), 1u);
+  EXPECT_EQ(r.labels.count, 6);
+  // The fracture face is the top patch.
+  std::size_t top = 0, top_fracture = 0;
+  for (std::size_t v = 0; v < patch.size(); ++v)
+    if (patch[v] == 1) {
+      ++top;
+      top_fracture += r.fracture[r.labels.face_of_vertex[v]];
+    }
+  EXPECT_GT(double(top_fracture) / double(top), 0.95);
+  // Its outline: four outline lines, the other eight edges creases.
+  EXPECT_EQ(count_kind(r, LineKind::outline), 4u);
+  EXPECT_EQ(count_kind(r, LineKind::crease), 8u);
+}
+
+TEST(Pipeline, ResultsAreDeterministic) {
+  auto a = test::box_with_rough_top(1.0, 1.0, 0.5, 0.04, 0.35);
+  auto b = test::box_with_rough_top(1.0, 1.0, 0.5, 0.04, 0.35);
+  const SegmentResult ra = segment(std::move(a.mesh()));
+  const SegmentResult rb = segment(std::move(b.mesh()));
+  EXPECT_EQ(ra.labels.face_of_vertex, rb.labels.face_of_vertex);
+  EXPECT_EQ(ra.fracture, rb.fracture);
+}
+
+TEST(Pipeline, PreparedMeshRejectsOtherSmoothing) {
+  auto builder = test::box(1.0, 1.0, 1.0, 0.1);
+  const PreparedMesh prepared = prepare(std::move(builder.mesh()));
+  SegmentParams params;
+  params.smoothing.iterations = 5;
+  EXPECT_THROW((void)segment(prepared, params), InvalidParams);
+}
+
+}  // namespace
+}  // namespace sherd
