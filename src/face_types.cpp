@@ -10,32 +10,6 @@ std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double 
   return rough;
 }
 
-std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours, int cap) {
-  const std::size_t n = labels.face_of_vertex.size();
-  const auto limit = static_cast<std::uint8_t>(std::clamp(cap, 0, 255));
-  std::vector<std::uint8_t> distance(n, limit);
-  std::vector<std::uint32_t> front, next;
-  for (std::uint32_t v = 0; v < n; ++v)
-    for (std::uint32_t u : neighbours[v])
-      if (labels.face_of_vertex[u] != labels.face_of_vertex[v]) {
-        distance[v] = 0;
-        front.push_back(v);
-        break;
-      }
-  // Breadth first from the seam, staying inside each vertex's own face.
-  for (std::uint8_t ring = 1; ring < limit && !front.empty(); ++ring) {
-    next.clear();
-    for (std::uint32_t v : front)
-      for (std::uint32_t u : neighbours[v])
-        if (distance[u] > ring && labels.face_of_vertex[u] == labels.face_of_vertex[v]) {
-          distance[u] = ring;
-          next.push_back(u);
-        }
-    front.swap(next);
-  }
-  return distance;
-}
-
 std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
                                          std::span<const std::uint8_t> rough, const FaceTypeParams& params) {
   const auto distance = seam_distance(labels, neighbours, params.seam_rings);

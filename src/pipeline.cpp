@@ -46,6 +46,7 @@ void validate(const SegmentParams& p) {
   require(p.threshold.log_floor > 0 && p.threshold.minimum > 0 && p.threshold.maximum >= p.threshold.minimum,
           "automatic threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
+  require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
@@ -85,10 +86,23 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   FaceLabels grown = timed(t, "region_growing", [&] { return grow_regions(p.normals, p.neighbours, p.seeds, params.growing); });
   r.grown_faces = grown.count;
   r.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
-  r.threshold = timed(t, "threshold", [&] { return choose_rough_threshold(p.roughness, params.threshold); });
+  r.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
+  // The faces are judged on roughness inside each face; the seams (cylinder
+  // rule) and the output keep the paper's e_{k,r}, which sees creases.
+  std::vector<float> face_roughness;
+  if (params.face_types.face_restricted_roughness)
+    face_roughness = timed(t, "face_roughness", [&] {
+      const auto energy = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge, grown.face_of_vertex);
+      return integrate_over_ball(p.smoothed, energy, p.neighbours, p.mean_edge, params.roughness, grown.face_of_vertex);
+    });
+  const std::span<const float> judged = params.face_types.face_restricted_roughness ? std::span<const float>(face_roughness)
+                                                                                   : std::span<const float>(p.roughness);
+  r.threshold = timed(t, "threshold", [&] { return choose_rough_threshold(judged, params.threshold); });
   r.roughness = p.roughness;
   r.rough = rough_points(p.roughness, r.threshold.value);
-  const auto types = timed(t, "face_types", [&] { return classify_faces(grown, p.neighbours, r.rough, params.face_types); });
+  const auto types = timed(t, "face_types", [&] {
+    return classify_faces(grown, p.neighbours, rough_points(judged, r.threshold.value), params.face_types);
+  });
   r.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
     return merge_faces(grown, types, p.normals, p.neighbours, r.rough, params.merging);

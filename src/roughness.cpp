@@ -7,7 +7,7 @@
 namespace sherd {
 
 std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                                  const Csr& neighbours, double mean_edge) {
+                                  const Csr& neighbours, double mean_edge, std::span<const std::int32_t> face) {
   const auto scale = static_cast<float>(mean_edge * mean_edge);
   std::vector<float> energy(positions.size(), 0.0f);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 2048), [&](const auto& range) {
@@ -15,18 +15,22 @@ std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<con
       const auto ring = neighbours[p];
       if (ring.empty()) continue;
       float sum = 0.0f;
+      std::size_t k = 0;
       for (std::uint32_t q : ring) {
+        if (!face.empty() && face[q] != face[p]) continue;
+        ++k;
         const float distance2 = (positions[p] - positions[q]).squaredNorm();
         if (distance2 > 0) sum += (normals[p] - normals[q]).squaredNorm() / distance2;
       }
-      energy[p] = scale * sum / static_cast<float>(ring.size());
+      energy[p] = k ? scale * sum / static_cast<float>(k) : 0.0f;
     }
   });
   return energy;
 }
 
 std::vector<float> integrate_over_ball(std::span<const Vec3> positions, std::span<const float> energy,
-                                       const Csr& neighbours, double mean_edge, const RoughnessParams& params) {
+                                       const Csr& neighbours, double mean_edge, const RoughnessParams& params,
+                                       std::span<const std::int32_t> face) {
   const std::size_t n = positions.size();
   const auto radius2 = static_cast<float>(params.ball_radius * params.ball_radius * mean_edge * mean_edge);
   // Per thread: a visit stamp per vertex (no clearing between balls) and
@@ -52,6 +56,7 @@ std::vector<float> integrate_over_ball(std::span<const Vec3> positions, std::spa
         for (std::uint32_t u : neighbours[v]) {
           if (s.stamp[u] == mark) continue;
           s.stamp[u] = mark;
+          if (!face.empty() && face[u] != face[p]) continue;
           if ((positions[u] - centre).squaredNorm() <= radius2) s.queue.push_back(u);
         }
       }

@@ -21,15 +21,14 @@ struct FaceTypeParams {
   /// Rings along a seam left out of the rough share, the seam itself being
   /// ring 0 (0 = count every vertex, as the paper). Default chosen by the quality sweep (bench/README.md).
   int seam_rings = 4;
+  /// Judge faces on a roughness whose ball stays inside each face (see
+  /// integrate_over_ball) instead of the paper's e_{k,r}. Default on, by
+  /// the ablation in bench/README.md.
+  bool face_restricted_roughness = true;
 };
 
 /// 1 where e_{k,r} > ϖ.
 [[nodiscard]] std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold);
-
-/// Ring distance of every vertex from the nearest vertex of another face,
-/// capped at `cap` (0 for a vertex with a neighbour in another face).
-[[nodiscard]] std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours,
-                                                      int cap);
 
 /// 1 for every fracture face.
 [[nodiscard]] std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,

@@ -26,4 +26,9 @@ void compact_labels(FaceLabels& labels);
 /// (the paper's n_S).
 [[nodiscard]] std::vector<Vec3> face_normals(const FaceLabels& labels, std::span<const Vec3> vertex_normals);
 
+/// Ring distance of every vertex from the nearest vertex of another face,
+/// walking inside its own face, capped at `cap` (0 for a vertex with a
+/// neighbour in another face).
+[[nodiscard]] std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours, int cap);
+
 }  // namespace sherd

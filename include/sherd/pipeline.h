@@ -17,6 +17,7 @@
 #include "sherd/rough_threshold.h"
 #include "sherd/roughness.h"
 #include "sherd/smoothing.h"
+#include "sherd/thin_faces.h"
 
 #include <string>
 #include <utility>
@@ -29,6 +30,7 @@ struct SegmentParams {
   SmoothingParams smoothing;
   RegionGrowingParams growing;
   NoiseFaceParams noise;
+  ThinFaceParams thin;
   RoughnessParams roughness;
   RoughThresholdParams threshold;
   FaceTypeParams face_types;
@@ -66,6 +68,7 @@ struct SegmentResult {
   RoughThreshold threshold;
   std::int32_t grown_faces = 0;            ///< after region growing
   std::size_t noise_faces_merged = 0;
+  std::size_t thin_faces_dissolved = 0;
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0;
   std::vector<std::string> warnings;

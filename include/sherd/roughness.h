@@ -22,14 +22,22 @@ struct RoughnessParams {
   double ball_radius = 3.0;
 };
 
-/// e_k(p)·ℓ² for every vertex (0 for isolated vertices).
+/// e_k(p)·ℓ² for every vertex (0 for isolated vertices). With `face` given,
+/// only neighbours of p's own face count (see integrate_over_ball).
 [[nodiscard]] std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                                                const Csr& neighbours, double mean_edge);
+                                                const Csr& neighbours, double mean_edge,
+                                                std::span<const std::int32_t> face = {});
 
 /// e_{k,r}: the mean of `energy` over the connected ball of radius
 /// `params.ball_radius`·ℓ around every vertex.
+///
+/// With `face` given (a face id per vertex), the ball is also cut at face
+/// boundaries: beyond the paper, a roughness that does not see across a
+/// crease, so a crease between two smooth faces no longer reads as rough
+/// on either side while a rough break stays rough inside its own face.
 [[nodiscard]] std::vector<float> integrate_over_ball(std::span<const Vec3> positions,
                                                      std::span<const float> energy, const Csr& neighbours,
-                                                     double mean_edge, const RoughnessParams& params = {});
+                                                     double mean_edge, const RoughnessParams& params = {},
+                                                     std::span<const std::int32_t> face = {});
 
 }  // namespace sherd

@@ -18,12 +18,14 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("omega", p.growing.omega);
   visit("beta", p.growing.beta);
   visit("noise_face_size", p.noise.min_vertices);
+  visit("thin_face_width", p.thin.min_width);
   visit("ball_radius", p.roughness.ball_radius);
   visit("roughness_floor", p.threshold.log_floor);
   visit("roughness_threshold_min", p.threshold.minimum);
   visit("roughness_threshold_max", p.threshold.maximum);
   visit("tau", p.face_types.tau);
   visit("seam_rings", p.face_types.seam_rings);
+  visit("face_restricted_roughness", p.face_types.face_restricted_roughness);
   visit("gamma", p.merging.gamma);
   visit("rho", p.merging.rho);
   visit("merge_similar", p.merging.similar_normals);
