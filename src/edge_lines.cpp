@@ -65,6 +65,27 @@ std::vector<std::uint8_t> junctions(const Mesh& mesh, const Csr& triangles_of_ve
   return junction;
 }
 
+bool adjacent(const Csr& neighbours, std::uint32_t a, std::uint32_t b) {
+  const auto row = neighbours[a];
+  return std::binary_search(row.begin(), row.end(), b);
+}
+
+/// Cuts every tooth a→b→c of the line whose ends share a mesh edge, then
+/// measures it.
+void straighten(EdgeLine& line, const Mesh& mesh, const Csr& neighbours) {
+  auto& v = line.vertices;
+  std::vector<std::uint32_t> kept;
+  kept.reserve(v.size());
+  for (std::uint32_t w : v) {
+    while (kept.size() >= 2 && adjacent(neighbours, kept[kept.size() - 2], w) && kept[kept.size() - 2] != w)
+      kept.pop_back();
+    kept.push_back(w);
+  }
+  v.swap(kept);
+  line.length = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) line.length += (mesh.positions[v[i]] - mesh.positions[v[i - 1]]).norm();
+}
+
 LineKind kind_of(bool fracture_a, bool fracture_b) {
   if (fracture_a != fracture_b) return LineKind::outline;
   return fracture_a ? LineKind::fracture_ridge : LineKind::crease;
@@ -94,7 +115,7 @@ std::vector<std::int32_t> triangle_faces(std::span<const Triangle> triangles, co
   return face;
 }
 
-std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_vertex,
+std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& neighbours, const Csr& triangles_of_vertex,
                                  std::span<const std::int32_t> triangle_face,
                                  std::span<const std::uint8_t> fracture) {
   const auto edges = boundary_edges(mesh, triangles_of_vertex, triangle_face);
@@ -129,7 +150,6 @@ std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_verte
       for (;;) {
         used[edge] = 1;
         const std::uint32_t next = group[edge].v == v ? group[edge].u : group[edge].v;
-        line.length += (mesh.positions[next] - mesh.positions[v]).norm();
         line.vertices.push_back(next);
         v = next;
         if (v == start) {
@@ -142,6 +162,10 @@ std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_verte
         if (it == around.end()) break;
         edge = it->second;
       }
+      // One edge between two junctions is a junction smeared over two
+      // vertices (typical at a box corner), not a line.
+      if (line.vertices.size() == 2 && junction[line.vertices[0]] && junction[line.vertices[1]]) return;
+      straighten(line, mesh, neighbours);
       lines.push_back(std::move(line));
     };
     for (std::size_t i = 0; i < incidence.size(); ++i) {

@@ -115,7 +115,7 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   timed(t, "edges", [&] {
     r.edge = edge_points(r.labels, p.neighbours);
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
-    r.lines = edge_lines(p.mesh, p.triangles_of_vertex, r.triangle_face, r.fracture);
+    r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
     r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, p.roughness, r.lines);
   });
 

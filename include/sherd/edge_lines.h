@@ -4,7 +4,11 @@
 // different faces: the smallest id). A mesh edge whose incident triangles
 // carry exactly two faces is a boundary edge between them; boundary edges of
 // one face pair chain into polylines, which break where the chain ends or
-// branches — at junctions, where three or more faces meet. Each line knows
+// branches — at junctions, where three or more faces meet. The chain of
+// triangle sides zigzags along a seam that runs through vertex rows; each
+// tooth a→b→c whose ends are joined by a mesh edge a–c is cut short, so a
+// line stays on mesh edges and vertices but measures the seam, not the
+// staircase (on a box edge, 2.3 times the true length before). Each line knows
 // its two faces and its kind: `outline` between an original and a fracture
 // face (what reassembly needs most), `fracture_ridge` between two fracture
 // faces, `crease` between two original faces.
@@ -34,7 +38,8 @@ struct EdgeLine {
                                                        const FaceLabels& labels);
 
 /// The polylines between faces, ordered by (face_a, face_b, first vertex).
-[[nodiscard]] std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& triangles_of_vertex,
+[[nodiscard]] std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& neighbours,
+                                               const Csr& triangles_of_vertex,
                                                std::span<const std::int32_t> triangle_face,
                                                std::span<const std::uint8_t> fracture);
 

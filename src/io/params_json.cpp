@@ -8,36 +8,11 @@
 #include <sstream>
 
 namespace sherd {
-namespace {
 
-/// Visits every parameter as (name, reference), the one list that both
-/// directions and the CLI flags share.
-template <class Params, class Visit>
-void for_each_param(Params& p, Visit&& visit) {
-  visit("smoothing_iterations", p.smoothing.iterations);
-  visit("omega", p.growing.omega);
-  visit("beta", p.growing.beta);
-  visit("noise_face_size", p.noise.min_vertices);
-  visit("thin_face_width", p.thin.min_width);
-  visit("ball_radius", p.roughness.ball_radius);
-  visit("roughness_floor", p.threshold.log_floor);
-  visit("roughness_threshold_min", p.threshold.minimum);
-  visit("roughness_threshold_max", p.threshold.maximum);
-  visit("tau", p.face_types.tau);
-  visit("seam_rings", p.face_types.seam_rings);
-  visit("face_restricted_roughness", p.face_types.face_restricted_roughness);
-  visit("gamma", p.merging.gamma);
-  visit("rho", p.merging.rho);
-  visit("merge_similar", p.merging.similar_normals);
-  visit("merge_enclosed", p.merging.enclosed_fracture);
-  visit("cylinder_rule", p.merging.cylinder_rule);
-}
-
-}  // namespace
 
 nlohmann::json params_to_json(const SegmentParams& params) {
   nlohmann::json json = nlohmann::json::object();
-  for_each_param(params, [&](const char* name, const auto& value) { json[name] = value; });
+  for_each_param(params, [&](const char* name, const auto& value, const char*) { json[name] = value; });
   json["roughness_threshold"] = params.threshold.fixed ? nlohmann::json(*params.threshold.fixed) : nlohmann::json("auto");
   return json;
 }
@@ -52,7 +27,7 @@ void params_from_json(const nlohmann::json& json, SegmentParams& params) {
       else if (value.is_number()) params.threshold.fixed = value.get<double>();
       else throw InvalidParams("roughness_threshold must be a number or \"auto\"");
     }
-    for_each_param(params, [&](const char* name, auto& field) {
+    for_each_param(params, [&](const char* name, auto& field, const char*) {
       if (key != name) return;
       known = true;
       using T = std::decay_t<decltype(field)>;

@@ -10,6 +10,31 @@
 
 namespace sherd {
 
+/// Visits every scalar parameter as (name, field, help): the one list that
+/// the JSON reader and writer and the CLI flags share. The roughness
+/// threshold ϖ (a number or automatic) is handled apart.
+template <class Params, class Visit>
+void for_each_param(Params& p, Visit&& visit) {
+  visit("smoothing_iterations", p.smoothing.iterations, "Laplace smoothing iterations (paper: 3)");
+  visit("omega", p.growing.omega, "region growing: weight of the local angle term, 0..1");
+  visit("beta", p.growing.beta, "region growing: proximity threshold, degrees");
+  visit("noise_face_size", p.noise.min_vertices, "K: faces with fewer vertices merge into a neighbour (paper: 10)");
+  visit("thin_face_width", p.thin.min_width, "faces narrower than this many rings dissolve (0: off)");
+  visit("ball_radius", p.roughness.ball_radius, "r: roughness ball radius, in mean edge lengths");
+  visit("roughness_floor", p.threshold.log_floor, "automatic threshold: floor under e_kr before the log");
+  visit("roughness_threshold_min", p.threshold.minimum, "automatic threshold: smallest value");
+  visit("roughness_threshold_max", p.threshold.maximum, "automatic threshold: largest value");
+  visit("tau", p.face_types.tau, "share of rough points above which a face is fracture");
+  visit("seam_rings", p.face_types.seam_rings, "rings along seams left out of a face's rough share");
+  visit("face_restricted_roughness", p.face_types.face_restricted_roughness,
+        "judge faces on roughness whose ball stays inside the face");
+  visit("gamma", p.merging.gamma, "merge adjacent same-type faces whose normals differ less, degrees");
+  visit("rho", p.merging.rho, "cylinder rule: smooth share of a seam above which original faces merge");
+  visit("merge_similar", p.merging.similar_normals, "merging rule a (similar normals) on/off");
+  visit("merge_enclosed", p.merging.enclosed_fracture, "merging rule b (enclosed fracture face) on/off");
+  visit("cylinder_rule", p.merging.cylinder_rule, "merging rule c (cylinder rule) on/off");
+}
+
 /// Every parameter under its flag name (omega, beta, gamma, ...).
 [[nodiscard]] nlohmann::json params_to_json(const SegmentParams& params);
 

@@ -1,0 +1,177 @@
+// End to end through the command line: `sherd segment` on files written
+// here, the file contract of its outputs, several inputs at once, saved
+// parameters, and one test per bad-input case of SPEC (a clear line naming
+// the file, a non-zero exit, no output left behind).
+#include "sherd/io/write_mesh.h"
+
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sherd {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sherd-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "in");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun sherd(const std::string& args) {
+    const std::string command = std::string(SHERD_CLI) + " " + args + " >" + (dir_ / "stdout").string() + " 2>" +
+                                (dir_ / "stderr").string();
+    const int raw = std::system(command.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "stdout"), slurp(dir_ / "stderr")};
+  }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  fs::path write(const std::string& name, const std::string& bytes) {
+    const fs::path p = dir_ / "in" / name;
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  }
+  fs::path write_box(const std::string& name) {
+    auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0);
+    const fs::path p = dir_ / "in" / name;
+    write_ply(p, builder.mesh(), {});
+    return p;
+  }
+  std::size_t files_in(const fs::path& d) {
+    if (!fs::exists(d)) return 0;
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator()));
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
+  const fs::path in = write_box("frag.ply");
+  const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("frag.ply: 6 faces (1 fracture)"), std::string::npos) << r.out;
+  const std::string ply = slurp(dir_ / "out" / "frag.segmented.ply");
+  for (const char* line : {"format binary_little_endian 1.0", "property float x", "property int segment",
+                           "property uchar fracture", "property uchar edge", "property float roughness",
+                           "property uchar red", "property uchar green", "property uchar blue"})
+    EXPECT_NE(ply.find(line), std::string::npos) << line;
+  const std::string obj = slurp(dir_ / "out" / "frag.edges.obj");
+  EXPECT_NE(obj.find("\nl "), std::string::npos);
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
+  EXPECT_EQ(report["summary"]["faces"], 6);
+  EXPECT_EQ(report["summary"]["fracture_faces"], 1);
+  EXPECT_EQ(report["summary"]["outline_lines"], 4);
+  EXPECT_EQ(report["faces"].size(), 6u);
+  EXPECT_TRUE(report["roughness_threshold"]["automatic"].get<bool>());
+  EXPECT_TRUE(report["timings_s"].contains("region_growing"));
+  EXPECT_EQ(files_in(dir_ / "out"), 3u);
+}
+
+TEST_F(Cli, FolderOfInputsRunsInParallelAndOneFailureDoesNotStopTheOthers) {
+  write_box("a.ply");
+  write_box("b.ply");
+  write("c.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -j 2 -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("a.ply:"), std::string::npos);
+  EXPECT_NE(r.out.find("b.ply:"), std::string::npos);
+  EXPECT_NE(r.err.find("c.obj"), std::string::npos);
+  EXPECT_EQ(files_in(dir_ / "out"), 6u);
+}
+
+TEST_F(Cli, SavedParametersAreReadAndFlagsOverrideThem) {
+  const fs::path in = write_box("frag.ply");
+  write("params.json", R"({"beta": 9.5, "roughness_threshold": 0.05, "gamma": 15})");
+  const CliRun r = sherd("segment " + in.string() + " --params " + (dir_ / "in" / "params.json").string() +
+                      " --gamma 25 -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
+  EXPECT_EQ(report["parameters"]["beta"], 9.5);
+  EXPECT_EQ(report["parameters"]["gamma"], 25.0);
+  EXPECT_EQ(report["roughness_threshold"]["value"], 0.05);
+  EXPECT_FALSE(report["roughness_threshold"]["automatic"].get<bool>());
+}
+
+TEST_F(Cli, UnknownParameterInFileIsAnError) {
+  const fs::path in = write_box("frag.ply");
+  write("params.json", R"({"betta": 9.5})");
+  const CliRun r = sherd("segment " + in.string() + " --params " + (dir_ / "in" / "params.json").string() + " -o " +
+                      (dir_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("params.json"), std::string::npos);
+  EXPECT_NE(r.err.find("betta"), std::string::npos);
+}
+
+TEST_F(Cli, HelpListsEveryParameterWithItsDefault) {
+  const CliRun r = sherd("segment --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* flag : {"--omega FLOAT=0.5", "--beta FLOAT=", "--gamma FLOAT=", "--rho FLOAT=", "--tau FLOAT=0.5",
+                           "--ball-radius FLOAT=", "--roughness-threshold TEXT=auto", "--noise-face-size INT=10",
+                           "--smoothing-iterations INT=3", "--params", "-j,--jobs"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+}
+
+/// One bad input: the run fails, stderr is one line naming the file and
+/// containing `problem`, and nothing is left in the output folder.
+void expect_rejected(Cli& cli, const CliRun& r, const std::string& file, const std::string& problem) {
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  (void)cli;
+}
+
+class BadInput : public Cli {
+ protected:
+  void check(const std::string& name, const std::string& bytes, const std::string& problem) {
+    const fs::path in = write(name, bytes);
+    const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+    expect_rejected(*this, r, name, problem);
+    EXPECT_EQ(files_in(dir_ / "out"), 0u);
+    EXPECT_EQ(slurp(in), bytes) << "the input must not be modified";
+  }
+};
+
+std::string binary_ply_header(int vertices, int faces) {
+  return "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+TEST_F(BadInput, TruncatedBinaryPly) { check("trunc.ply", binary_ply_header(100, 50) + std::string(40, '\0'), "truncated"); }
+TEST_F(BadInput, HeaderThatLies) {
+  check("lies.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        "lies.ply");
+}
+TEST_F(BadInput, OutOfRangeIndex) { check("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "vertex"); }
+TEST_F(BadInput, NanCoordinate) { check("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "finite"); }
+TEST_F(BadInput, NoFaces) { check("empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no triangles"); }
+TEST_F(BadInput, UnknownFormat) { check("mesh.xyz", "hello world\n", "unknown"); }
+TEST_F(BadInput, MissingFile) {
+  const CliRun r = sherd("segment " + (dir_ / "in" / "absent.ply").string() + " -o " + (dir_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("absent.ply"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 0u);
+}
+
+}  // namespace
+}  // namespace sherd
