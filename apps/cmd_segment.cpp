@@ -98,12 +98,14 @@ class Progress {
 std::string run_one(const fs::path& input, const fs::path& outdir, const SegmentParams& params) {
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
-  PreparedMesh prepared = prepare(std::move(loaded.mesh), params.smoothing, params.roughness);
+  const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const PreparedMesh prepared = prepare(loaded.mesh, params.smoothing, params.roughness);
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
+  result.timings.insert(result.timings.begin(), {"read", read_seconds});
   ResultContext context{input, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_result(outdir, prepared.mesh, result, context);
+  write_result(outdir, loaded.mesh, result, context);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t fracture = 0;
   for (auto f : result.fracture) fracture += f;

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
-  libopenvdb-dev
+  libopenvdb-dev libboost-iostreams-dev
   clang libclang-rt-14-dev
 )
 missing=()

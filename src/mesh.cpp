@@ -9,7 +9,7 @@
 
 namespace sherd {
 
-Csr vertex_neighbours(const Mesh& mesh) {
+Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary) {
   const std::size_t n = mesh.vertex_count();
   // Every triangle offers each corner its two other corners; rows are then
   // sorted and deduplicated in place and compacted, all in flat arrays.
@@ -24,13 +24,24 @@ Csr vertex_neighbours(const Mesh& mesh) {
       raw[cursor[t[k]]++] = t[(k + 1) % 3];
       raw[cursor[t[k]]++] = t[(k + 2) % 3];
     }
+  // After sorting a row, a neighbour listed once shares a single triangle
+  // with v: the edge is on an open boundary.
   std::vector<std::uint32_t> unique_count(n, 0);
+  if (on_boundary) on_boundary->assign(n, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       auto* first = raw.data() + count[v];
       auto* last = raw.data() + count[v + 1];
       std::sort(first, last);
-      unique_count[v] = static_cast<std::uint32_t>(std::unique(first, last) - first);
+      std::uint32_t kept = 0;
+      for (auto* it = first; it != last;) {
+        auto* run = it;
+        while (run != last && *run == *it) ++run;
+        if (on_boundary && run - it == 1) (*on_boundary)[v] = 1;
+        first[kept++] = *it;
+        it = run;
+      }
+      unique_count[v] = kept;
     }
   });
   Csr csr;
@@ -77,28 +88,6 @@ double mean_edge_length(const Mesh& mesh, const Csr& neighbours) {
       },
       [](Sum a, Sum b) { return Sum{a.length + b.length, a.edges + b.edges}; });
   return total.edges ? total.length / static_cast<double>(total.edges) : 0.0;
-}
-
-std::vector<std::uint8_t> boundary_vertices(const Mesh& mesh, const Csr& neighbours,
-                                            const Csr& triangles_of_vertex) {
-  const std::size_t n = mesh.vertex_count();
-  std::vector<std::uint8_t> boundary(n, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      for (std::uint32_t u : neighbours[v]) {
-        int shared = 0;
-        for (std::uint32_t t : triangles_of_vertex[v]) {
-          const Triangle& tri = mesh.triangles[t];
-          shared += (tri[0] == u || tri[1] == u || tri[2] == u);
-        }
-        if (shared == 1) {
-          boundary[v] = 1;
-          break;
-        }
-      }
-    }
-  });
-  return boundary;
 }
 
 }  // namespace sherd

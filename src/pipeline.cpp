@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <tuple>
 
 namespace sherd {
 namespace {
@@ -27,6 +29,46 @@ auto timed(StageTimings& timings, const char* name, Stage&& stage) {
     finish();
     return result;
   }
+}
+
+/// Maps an internal-order result back to input order and numbers its faces
+/// by their smallest input vertex.
+void restore_input_order(SegmentResult& r, const VertexOrder& order) {
+  r.labels.face_of_vertex = to_input_order(r.labels.face_of_vertex, order.input_vertex);
+  r.roughness = to_input_order(r.roughness, order.input_vertex);
+  r.rough = to_input_order(r.rough, order.input_vertex);
+  r.edge = to_input_order(r.edge, order.input_vertex);
+  r.triangle_face = to_input_order(r.triangle_face, order.input_triangle);
+  std::vector<std::int32_t> renumber(r.labels.count, -1);
+  std::int32_t next = 0;
+  for (std::int32_t& f : r.labels.face_of_vertex) {
+    if (f < 0) continue;
+    if (renumber[f] < 0) renumber[f] = next++;
+    f = renumber[f];
+  }
+  for (std::int32_t& f : r.triangle_face)
+    if (f >= 0) f = renumber[f];
+  std::vector<std::uint8_t> fracture(r.fracture.size());
+  std::vector<FaceDescriptor> faces(r.faces.size());
+  for (std::size_t f = 0; f < r.faces.size(); ++f) {
+    fracture[renumber[f]] = r.fracture[f];
+    FaceDescriptor& d = faces[renumber[f]];
+    d = std::move(r.faces[f]);
+    d.id = renumber[f];
+    for (std::int32_t& g : d.neighbours) g = renumber[g];
+    std::sort(d.neighbours.begin(), d.neighbours.end());
+  }
+  r.fracture = std::move(fracture);
+  r.faces = std::move(faces);
+  for (EdgeLine& line : r.lines) {
+    line.face_a = renumber[line.face_a];
+    line.face_b = renumber[line.face_b];
+    if (line.face_a > line.face_b) std::swap(line.face_a, line.face_b);
+    for (std::uint32_t& v : line.vertices) v = order.input_vertex[v];
+  }
+  std::sort(r.lines.begin(), r.lines.end(), [](const EdgeLine& a, const EdgeLine& b) {
+    return std::tie(a.face_a, a.face_b, a.vertices.front()) < std::tie(b.face_a, b.face_b, b.vertices.front());
+  });
 }
 
 void require(bool ok, const char* what) {
@@ -52,21 +94,22 @@ void validate(const SegmentParams& p) {
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
 }
 
-PreparedMesh prepare(Mesh mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
+PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
   PreparedMesh p;
-  p.mesh = std::move(mesh);
   p.smoothing = smoothing;
   p.roughness_params = roughness;
   auto& t = p.timings;
+  timed(t, "vertex_order", [&] {
+    p.order = spatial_order(mesh);
+    p.mesh = reorder(mesh, p.order);
+  });
+  std::vector<std::uint8_t> boundary;
   timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh);
+    p.neighbours = vertex_neighbours(p.mesh, &boundary);
     p.triangles_of_vertex = vertex_triangles(p.mesh);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
-  p.smoothed = timed(t, "smoothing", [&] {
-    const auto boundary = boundary_vertices(p.mesh, p.neighbours, p.triangles_of_vertex);
-    return laplace_smooth(p.mesh.positions, p.neighbours, boundary, smoothing);
-  });
+  p.smoothed = timed(t, "smoothing", [&] { return laplace_smooth(p.mesh.positions, p.neighbours, boundary, smoothing); });
   p.normals = timed(t, "normals", [&] { return vertex_normals(p.smoothed, p.mesh.triangles, p.triangles_of_vertex); });
   p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
   timed(t, "roughness", [&] {
@@ -117,6 +160,7 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
     r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
     r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, p.roughness, r.lines);
+    restore_input_order(r, p.order);
   });
 
   std::size_t fracture_faces = 0;
@@ -129,9 +173,9 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   return r;
 }
 
-SegmentResult segment(Mesh mesh, const SegmentParams& params) {
+SegmentResult segment(const Mesh& mesh, const SegmentParams& params) {
   validate(params);
-  PreparedMesh prepared = prepare(std::move(mesh), params.smoothing, params.roughness);
+  const PreparedMesh prepared = prepare(mesh, params.smoothing, params.roughness);
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
   return result;

@@ -40,7 +40,8 @@ TEST(Mesh, MeanEdgeLengthCountsEachEdgeOnce) {
 
 TEST(Mesh, OpenSquareHasAllVerticesOnBoundary) {
   const Mesh m = unit_square();
-  const auto b = boundary_vertices(m, vertex_neighbours(m), vertex_triangles(m));
+  std::vector<std::uint8_t> b;
+  (void)vertex_neighbours(m, &b);
   EXPECT_EQ(b, (std::vector<std::uint8_t>{1, 1, 1, 1}));
 }
 
@@ -48,7 +49,8 @@ TEST(Mesh, ClosedTetrahedronHasNoBoundary) {
   Mesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
-  const auto b = boundary_vertices(m, vertex_neighbours(m), vertex_triangles(m));
+  std::vector<std::uint8_t> b;
+  (void)vertex_neighbours(m, &b);
   EXPECT_EQ(b, (std::vector<std::uint8_t>{0, 0, 0, 0}));
 }
 

@@ -46,7 +46,7 @@ double agreement(const SegmentResult& r, const std::vector<int>& patch, int patc
 TEST(Pipeline, BoxHasSixOriginalFacesAndTwelveCreases) {
   auto builder = test::box(2.0, 1.5, 1.0, 0.04);
   const auto patch = builder.patch_of_vertex();
-  const SegmentResult r = segment(std::move(builder.mesh()));
+  const SegmentResult r = segment(builder.mesh());
   EXPECT_EQ(r.labels.count, 6);
   EXPECT_EQ(count_fracture(r), 0u);
   EXPECT_EQ(r.lines.size(), 12u);
@@ -58,7 +58,7 @@ TEST(Pipeline, BoxHasSixOriginalFacesAndTwelveCreases) {
 TEST(Pipeline, TubeWallsStayOneFaceEach) {
   auto builder = test::tube(1.0, 0.6, 1.2, 160);
   const auto patch = builder.patch_of_vertex();
-  const SegmentResult r = segment(std::move(builder.mesh()));
+  const SegmentResult r = segment(builder.mesh());
   EXPECT_EQ(r.labels.count, 4);
   EXPECT_EQ(count_fracture(r), 0u);
   EXPECT_GT(agreement(r, patch, 4), 0.95);
@@ -68,14 +68,14 @@ TEST(Pipeline, TubeSplitsWithoutCylinderRule) {
   auto builder = test::tube(1.0, 0.6, 1.2, 160);
   SegmentParams params;
   params.merging.cylinder_rule = false;
-  const SegmentResult r = segment(std::move(builder.mesh()), params);
+  const SegmentResult r = segment(builder.mesh(), params);
   EXPECT_GT(r.labels.count, 4);
 }
 
 TEST(Pipeline, RoughTopIsTheOneFractureFace) {
   auto builder = test::box_with_rough_top(2.0, 1.5, 1.0, 0.04, 1.0);
   const auto patch = builder.patch_of_vertex();
-  const SegmentResult r = segment(std::move(builder.mesh()));
+  const SegmentResult r = segment(builder.mesh());
   ASSERT_EQ(count_fracture(r), 1u);
   EXPECT_EQ(r.labels.count, 6);
   // The fracture face is the top patch.
@@ -94,15 +94,37 @@ TEST(Pipeline, RoughTopIsTheOneFractureFace) {
 TEST(Pipeline, ResultsAreDeterministic) {
   auto a = test::box_with_rough_top(1.0, 1.0, 0.5, 0.04, 1.0);
   auto b = test::box_with_rough_top(1.0, 1.0, 0.5, 0.04, 1.0);
-  const SegmentResult ra = segment(std::move(a.mesh()));
-  const SegmentResult rb = segment(std::move(b.mesh()));
+  const SegmentResult ra = segment(a.mesh());
+  const SegmentResult rb = segment(b.mesh());
   EXPECT_EQ(ra.labels.face_of_vertex, rb.labels.face_of_vertex);
   EXPECT_EQ(ra.fracture, rb.fracture);
 }
 
+TEST(Pipeline, ResultDoesNotDependOnInputVertexOrder) {
+  auto builder = test::box_with_rough_top(1.0, 1.0, 0.5, 0.04, 1.0);
+  const Mesh& mesh = builder.mesh();
+  // Reverse the vertex numbering: vertex i of the copy is vertex n-1-i.
+  const std::size_t n = mesh.vertex_count();
+  Mesh reversed;
+  reversed.positions.assign(mesh.positions.rbegin(), mesh.positions.rend());
+  for (const Triangle& t : mesh.triangles)
+    reversed.triangles.push_back({std::uint32_t(n - 1 - t[0]), std::uint32_t(n - 1 - t[1]), std::uint32_t(n - 1 - t[2])});
+  const SegmentResult a = segment(mesh);
+  const SegmentResult b = segment(reversed);
+  ASSERT_EQ(a.labels.count, b.labels.count);
+  // Same partition and types; ids may differ since they follow input order.
+  std::map<int, int> same;
+  for (std::size_t v = 0; v < n; ++v) {
+    const int fa = a.labels.face_of_vertex[v], fb = b.labels.face_of_vertex[n - 1 - v];
+    EXPECT_EQ(same.try_emplace(fa, fb).first->second, fb);
+    EXPECT_EQ(a.fracture[fa], b.fracture[fb]);
+  }
+  EXPECT_EQ(a.lines.size(), b.lines.size());
+}
+
 TEST(Pipeline, PreparedMeshRejectsOtherSmoothing) {
   auto builder = test::box(1.0, 1.0, 1.0, 0.1);
-  const PreparedMesh prepared = prepare(std::move(builder.mesh()));
+  const PreparedMesh prepared = prepare(builder.mesh());
   SegmentParams params;
   params.smoothing.iterations = 5;
   EXPECT_THROW((void)segment(prepared, params), InvalidParams);

@@ -43,7 +43,9 @@ struct Csr {
 };
 
 /// The 1-ring N(v) of every vertex: its distinct edge neighbours, sorted.
-[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh);
+/// With `on_boundary`, also flags the vertices on an open boundary (an edge
+/// used by one triangle only), found for free while the rows are built.
+[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary = nullptr);
 
 /// The triangles incident to every vertex, in triangle order.
 [[nodiscard]] Csr vertex_triangles(const Mesh& mesh);
@@ -52,8 +54,5 @@ struct Csr {
 /// is a multiple of it. Zero for a mesh without edges.
 [[nodiscard]] double mean_edge_length(const Mesh& mesh, const Csr& neighbours);
 
-/// Vertices on an open boundary: those with an edge used by one triangle only.
-[[nodiscard]] std::vector<std::uint8_t> boundary_vertices(const Mesh& mesh, const Csr& neighbours,
-                                                          const Csr& triangles_of_vertex);
 
 }  // namespace sherd

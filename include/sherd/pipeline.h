@@ -18,6 +18,7 @@
 #include "sherd/roughness.h"
 #include "sherd/smoothing.h"
 #include "sherd/thin_faces.h"
+#include "sherd/vertex_order.h"
 
 #include <string>
 #include <utility>
@@ -40,9 +41,11 @@ struct SegmentParams {
 /// Wall-clock seconds per stage, in the order they ran.
 using StageTimings = std::vector<std::pair<std::string, double>>;
 
-/// The mesh with everything the parameter-dependent stages read.
+/// The mesh with everything the parameter-dependent stages read, in the
+/// internal (Morton) vertex order; segment() returns results in input order.
 struct PreparedMesh {
-  Mesh mesh;
+  VertexOrder order;                 ///< internal ↔ input numbering
+  Mesh mesh;                         ///< renumbered into `order`
   Csr neighbours;
   Csr triangles_of_vertex;
   double mean_edge = 0;              ///< ℓ
@@ -56,6 +59,8 @@ struct PreparedMesh {
   StageTimings timings;
 };
 
+/// Everything per vertex or per triangle is in input order; face ids are
+/// numbered by their smallest input vertex.
 struct SegmentResult {
   FaceLabels labels;                       ///< final faces per vertex
   std::vector<std::uint8_t> fracture;      ///< per face
@@ -75,8 +80,9 @@ struct SegmentResult {
   StageTimings timings;
 };
 
-/// Stages 0–3 and 6 (adjacency, smoothing, normals, seed order, roughness).
-[[nodiscard]] PreparedMesh prepare(Mesh mesh, const SmoothingParams& smoothing = {},
+/// Stages 0–3 and 6 (adjacency, smoothing, normals, seed order, roughness),
+/// on a copy of `mesh` in internal order.
+[[nodiscard]] PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing = {},
                                    const RoughnessParams& roughness = {});
 
 /// Stages 4–8 on a prepared mesh. `params.smoothing` and `params.roughness`
@@ -85,7 +91,7 @@ struct SegmentResult {
 [[nodiscard]] SegmentResult segment(const PreparedMesh& prepared, const SegmentParams& params = {});
 
 /// prepare + segment.
-[[nodiscard]] SegmentResult segment(Mesh mesh, const SegmentParams& params = {});
+[[nodiscard]] SegmentResult segment(const Mesh& mesh, const SegmentParams& params = {});
 
 /// Checks every parameter's range.
 /// \throw InvalidParams naming the first parameter out of range.

@@ -3,6 +3,7 @@
 #include "sherd/io/params_json.h"
 #include "sherd/io/write_mesh.h"
 
+#include <chrono>
 #include <cmath>
 
 namespace sherd {
@@ -131,12 +132,15 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& o
       {"green", std::span<const std::uint8_t>(green)},
       {"blue", std::span<const std::uint8_t>(blue)},
   };
+  const auto start = std::chrono::steady_clock::now();
   write_ply(paths[0], mesh, properties);
   std::vector<std::vector<std::uint32_t>> polylines;
   polylines.reserve(r.lines.size());
   for (const auto& line : r.lines) polylines.push_back(line.vertices);
   write_obj_polylines(paths[1], mesh, polylines);
-  const std::string json = result_report(mesh, r, c).dump(1);
+  nlohmann::json report = result_report(mesh, r, c);
+  report["timings_s"]["write"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string json = report.dump(1);
   write_file_atomically(paths[2], [&](std::ostream& out) { out << json << '\n'; });
   return paths;
 }

@@ -31,7 +31,8 @@ struct ResultContext {
 /// per-stage timings and warnings.
 [[nodiscard]] nlohmann::json result_report(const Mesh& mesh, const SegmentResult& result, const ResultContext& context);
 
-/// Writes the three files into `outdir` (which must exist), each atomically.
+/// Writes the three files into `outdir` (which must exist), each atomically;
+/// the report's timings gain "write", the time of the PLY and OBJ.
 /// Returns their paths.
 std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& outdir, const Mesh& mesh,
                                                   const SegmentResult& result, const ResultContext& context);

@@ -1,0 +1,5 @@
+# Speed benchmark: a generator of fragment-like meshes; bench/run_speed.sh
+# times `sherd segment` on them as whole processes.
+add_executable(sherd_bench_fragment make_fragment.cpp)
+target_link_libraries(sherd_bench_fragment PRIVATE sherd::sherd fmt::fmt sherd_warnings)
+set_target_properties(sherd_bench_fragment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

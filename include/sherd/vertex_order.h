@@ -1,0 +1,38 @@
+// Internal vertex order (beyond the paper: performance).
+//
+// Scans arrive in arbitrary vertex order, and every stage walks 1-rings and
+// balls: in file order each neighbour is a cache miss (the connected-ball
+// roughness of a shuffled 1M-vertex mesh took 8.8 s, almost all of it
+// waiting for memory). The pipeline therefore runs on a copy renumbered
+// along a Morton (Z-order) curve of the positions, with triangles sorted by
+// their first corner, and maps every result back to input order at the end.
+// The order depends on positions only, so the result does not depend on
+// the order of the input file either.
+#pragma once
+
+#include "sherd/mesh.h"
+
+#include <vector>
+
+namespace sherd {
+
+struct VertexOrder {
+  std::vector<std::uint32_t> input_vertex;    ///< internal vertex → input vertex
+  std::vector<std::uint32_t> input_triangle;  ///< internal triangle → input triangle
+};
+
+/// The Morton order of `mesh`'s vertices and the matching triangle order.
+[[nodiscard]] VertexOrder spatial_order(const Mesh& mesh);
+
+/// `mesh` renumbered into `order`.
+[[nodiscard]] Mesh reorder(const Mesh& mesh, const VertexOrder& order);
+
+/// out[input[i]] = in[i]: an internal per-element array back in input order.
+template <class T>
+[[nodiscard]] std::vector<T> to_input_order(const std::vector<T>& internal, const std::vector<std::uint32_t>& input) {
+  std::vector<T> out(internal.size());
+  for (std::size_t i = 0; i < internal.size(); ++i) out[input[i]] = internal[i];
+  return out;
+}
+
+}  // namespace sherd

@@ -1,0 +1,85 @@
+#include "sherd/vertex_order.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace sherd {
+namespace {
+
+/// Spreads the low 21 bits of x so that two zero bits follow each (only 13
+/// are used, see spatial_order).
+std::uint64_t spread(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+}  // namespace
+
+VertexOrder spatial_order(const Mesh& mesh) {
+  const std::size_t n = mesh.vertex_count();
+  Vec3 low = Vec3::Constant(std::numeric_limits<float>::max()), high = -low;
+  for (const Vec3& p : mesh.positions) low = low.cwiseMin(p), high = high.cwiseMax(p);
+  const float extent = std::max((high - low).maxCoeff(), std::numeric_limits<float>::min());
+  // One 64-bit key per vertex: a 39-bit Morton code (8192 cells per axis,
+  // plenty for locality) above the 25-bit input index, so a plain integer
+  // sort orders by cell, then by index.
+  constexpr int index_bits = 25;
+  if (n >= (std::size_t{1} << index_bits)) throw std::length_error("spatial_order: more than 2^25 vertices");
+  const float scale = static_cast<float>((1 << 13) - 1) / extent;
+  std::vector<std::uint64_t> keys(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      const Vec3 q = (mesh.positions[v] - low) * scale;
+      const auto cell = [](float c) { return static_cast<std::uint64_t>(std::max(0.0f, c)); };
+      const std::uint64_t morton = spread(cell(q.x())) | spread(cell(q.y())) << 1 | spread(cell(q.z())) << 2;
+      keys[v] = morton << index_bits | v;
+    }
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());
+  VertexOrder order;
+  order.input_vertex.resize(n);
+  std::vector<std::uint32_t> internal(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    order.input_vertex[i] = static_cast<std::uint32_t>(keys[i] & ((std::uint64_t{1} << index_bits) - 1));
+    internal[order.input_vertex[i]] = i;
+  }
+  // Triangles by their smallest internal corner (a counting sort, stable in
+  // input order).
+  std::vector<std::uint32_t> start(n + 1, 0), smallest(mesh.triangle_count());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    smallest[t] = std::min({internal[tri[0]], internal[tri[1]], internal[tri[2]]});
+    ++start[smallest[t] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  order.input_triangle.resize(mesh.triangle_count());
+  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) order.input_triangle[start[smallest[t]]++] = t;
+  return order;
+}
+
+Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint32_t> internal(n);
+  for (std::uint32_t i = 0; i < n; ++i) internal[order.input_vertex[i]] = i;
+  Mesh out;
+  out.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.positions[i] = mesh.positions[order.input_vertex[i]];
+  out.triangles.resize(mesh.triangle_count());
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[order.input_triangle[t]];
+    out.triangles[t] = {internal[tri[0]], internal[tri[1]], internal[tri[2]]};
+  }
+  return out;
+}
+
+}  // namespace sherd
