@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds sherd, makes one synthetic broken brick
+# (abraded and noisy, with its true labels) and segments it.
+# Results: out/example/results/ (open the .segmented.ply in MeshLab).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build --target sherd_cli
+rm -rf out/example
+./build/sherd synth -o out/example/fragments --objects brick --levels abraded+noisy --count 1 --seed 1
+./build/sherd segment out/example/fragments -o out/example/results
+./build/sherd eval out/example/fragments out/example/results
+echo
+echo "Results are in $(pwd)/out/example/results/:"
+ls out/example/results

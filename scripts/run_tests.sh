@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds sherd with warnings as errors and runs
+# the whole test suite (unit, end-to-end CLI, real scans when present).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_WERROR=ON >/dev/null
+cmake --build build
+ctest --test-dir build --output-on-failure -j2
