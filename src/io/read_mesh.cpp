@@ -1,0 +1,247 @@
+// Reading a mesh: the whole file in one read, the format chosen by content
+// first and extension second, then the cleaning of SPEC stage 0 shared by all
+// formats (whose parsers have already fan-triangulated the polygons): every
+// index and coordinate is checked, triangles with a repeated corner or an
+// exactly zero cross product are dropped and counted, unreferenced vertices
+// are counted, and vertex order is kept.
+// Every problem is one InvalidInput or IoError line naming the file (SPEC
+// "Bad input"); face and vertex numbers in messages count from 0, in file
+// order.
+#include "sherd/io/read_mesh.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include "readers.h"
+
+namespace sherd {
+
+namespace readers {
+
+std::string counted(std::uint64_t count, std::string_view singular, std::string_view plural) {
+  return fmt::format("{} {}", count, count == 1 ? singular : plural);
+}
+
+std::size_t line_number(const char* begin, const char* p) {
+  return 1 + static_cast<std::size_t>(std::count(begin, p, '\n'));
+}
+
+std::string quote_token(const char* p, const char* end) {
+  constexpr std::size_t shown = 40;
+  const char* stop = token_end(p, end);
+  std::string token(p, std::min<std::size_t>(static_cast<std::size_t>(stop - p), shown));
+  for (char& c : token)
+    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+  return "'" + token + (static_cast<std::size_t>(stop - p) > shown ? "...'" : "'");
+}
+
+void ParsedMesh::end_face(const std::filesystem::path& name) {
+  if (fan_corners_ < 3)
+    throw InvalidInput(name, fmt::format("face {} has {} corner{}, fewer than 3", faces, fan_corners_,
+                                         fan_corners_ == 1 ? "" : "s"));
+  if (fan_corners_ > 3) polygons_.push_back({faces, triangles.size() - (fan_corners_ - 2), triangles.size()});
+  ++faces;
+  fan_corners_ = 0;
+}
+
+std::size_t ParsedMesh::face_of(std::size_t triangle) const {
+  // Triangles before the first polygon, and between polygons, are one face each.
+  const auto after =
+      std::upper_bound(polygons_.begin(), polygons_.end(), triangle,
+                       [](std::size_t t, const Polygon& polygon) { return t < polygon.first; });
+  if (after == polygons_.begin()) return triangle;
+  const Polygon& polygon = *(after - 1);
+  return triangle < polygon.end ? polygon.face : polygon.face + 1 + (triangle - polygon.end);
+}
+
+void prefer_huge_pages(const void* data, std::size_t bytes) {
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+void throw_malformed(const std::filesystem::path& name, const char* begin, const char* p, const char* end,
+                     std::string_view what) {
+  throw InvalidInput(name, fmt::format("line {}: malformed {} {}", line_number(begin, p), what,
+                                       p == end || is_space(*p) ? "(missing)" : quote_token(p, end)));
+}
+
+}  // namespace readers
+
+namespace {
+
+enum class Format { ply, obj, off, stl };
+
+/// The file's bytes; the buffer is not zero-filled before the read.
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+};
+
+/// Closes a file descriptor when it goes out of scope.
+struct Descriptor {
+  int fd;
+  explicit Descriptor(int descriptor) : fd(descriptor) {}
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+  ~Descriptor() { ::close(fd); }
+};
+
+FileBytes read_file(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(path, std::string("cannot open: ") + std::strerror(errno));
+  const Descriptor closer(fd);
+  struct stat status {};
+  if (::fstat(fd, &status) != 0) throw IoError(path, std::string("cannot read: ") + std::strerror(errno));
+  // A regular file is read in one call; a pipe grows the buffer as it comes.
+  std::size_t capacity = std::max<std::size_t>(
+      S_ISREG(status.st_mode) ? static_cast<std::size_t>(status.st_size) + 1 : 0, 1 << 16);
+  FileBytes file{std::make_unique_for_overwrite<char[]>(capacity), 0};
+  readers::prefer_huge_pages(file.data.get(), capacity);
+  for (;;) {
+    if (file.size == capacity) {
+      auto bigger = std::make_unique_for_overwrite<char[]>(2 * capacity);
+      readers::prefer_huge_pages(bigger.get(), 2 * capacity);
+      std::memcpy(bigger.get(), file.data.get(), file.size);
+      file.data = std::move(bigger);
+      capacity *= 2;
+    }
+    const ::ssize_t got = ::read(fd, file.data.get() + file.size, capacity - file.size);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw IoError(path, std::string("cannot read: ") + std::strerror(errno));
+    if (got == 0) return file;
+    file.size += static_cast<std::size_t>(got);
+  }
+}
+
+std::string lower_extension(const std::filesystem::path& name) {
+  std::string extension = name.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+/// Whether the first word of the text, past '#' comment lines, ends in OFF.
+bool starts_with_off(std::string_view bytes) {
+  const char* p = bytes.data();
+  const char* const end = p + bytes.size();
+  for (p = readers::skip_spaces(p, end); p != end && *p == '#'; p = readers::skip_spaces(p, end)) {
+    const void* eol = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    p = eol != nullptr ? static_cast<const char*>(eol) : end;
+  }
+  const std::string_view word(p, static_cast<std::size_t>(readers::token_end(p, end) - p));
+  return word.ends_with("OFF") && word.size() <= 8;
+}
+
+/// Whether a line among the first 64 KiB starts with the OBJ record "v ".
+bool has_obj_vertex_line(std::string_view bytes) {
+  const std::string_view head = bytes.substr(0, 1 << 16);
+  for (std::size_t at = 0; at < head.size();) {
+    const std::string_view line = head.substr(at);
+    if (line.starts_with("v ") || line.starts_with("v\t")) return true;
+    const std::size_t eol = head.find('\n', at);
+    if (eol == std::string_view::npos) break;
+    at = eol + 1;
+  }
+  return false;
+}
+
+Format detect_format(std::string_view bytes, const std::filesystem::path& name) {
+  if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) return Format::ply;
+  if (starts_with_off(bytes)) return Format::off;
+  if (readers::has_binary_stl_size(bytes) || readers::starts_with_solid(bytes)) return Format::stl;
+  const std::string extension = lower_extension(name);
+  if (extension == ".obj" || has_obj_vertex_line(bytes)) return Format::obj;
+  if (extension == ".ply") return Format::ply;
+  if (extension == ".off") return Format::off;
+  if (extension == ".stl") return Format::stl;
+  throw InvalidInput(name, "unknown mesh format (expected .ply, .obj, .off or .stl)");
+}
+
+/// Stage 0 cleaning of a parsed mesh (see the top of the file), in place.
+LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) {
+  LoadedMesh loaded;
+  CleaningReport& report = loaded.cleaning;
+  report.format = std::move(parsed.format);
+  report.file_vertices = parsed.file_vertices;
+  report.file_faces = parsed.faces;
+  report.welded_vertices = parsed.welded_vertices;
+
+  const std::vector<Vec3>& positions = parsed.positions;
+  const std::size_t n = positions.size();
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    throw InvalidInput(name, fmt::format("{} vertices, more than 32-bit indices can address", n));
+  for (std::size_t v = 0; v < n; ++v)
+    if (!positions[v].allFinite())
+      throw InvalidInput(name, fmt::format("vertex {} has a non-finite coordinate", v));
+
+  std::vector<Triangle>& triangles = parsed.triangles;
+  std::vector<std::uint8_t> used(n, 0);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const Triangle t = triangles[i];
+    for (const std::uint32_t corner : t)
+      if (corner >= n)
+        throw InvalidInput(
+            name, fmt::format("face {} uses vertex {}, but there {} only {} vert{}", parsed.face_of(i),
+                              corner, n == 1 ? "is" : "are", n, n == 1 ? "ex" : "ices"));
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++report.dropped_repeated_corner;
+    } else if ((positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]) == Vec3::Zero()) {
+      ++report.dropped_zero_area;
+    } else {
+      triangles[kept++] = t;
+      used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    }
+  }
+  triangles.resize(kept);
+  if (triangles.empty()) {
+    const std::size_t dropped = report.dropped_repeated_corner + report.dropped_zero_area;
+    throw InvalidInput(name, dropped == 0 ? std::string("no triangles")
+                                          : fmt::format("no triangles ({} dropped as degenerate)", dropped));
+  }
+  report.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  loaded.mesh.positions = std::move(parsed.positions);
+  loaded.mesh.triangles = std::move(parsed.triangles);
+  loaded.vertex_properties = std::move(parsed.vertex_properties);
+  return loaded;
+}
+
+}  // namespace
+
+LoadedMesh read_mesh(const std::filesystem::path& path) {
+  const FileBytes file = read_file(path);
+  return read_mesh_from_memory(std::string_view(file.data.get(), file.size), path);
+}
+
+LoadedMesh read_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name) {
+  if (bytes.empty()) throw InvalidInput(name, "empty file");
+  switch (detect_format(bytes, name)) {
+    case Format::ply:
+      return clean(readers::parse_ply(bytes, name), name);
+    case Format::obj:
+      return clean(readers::parse_obj(bytes, name), name);
+    case Format::off:
+      return clean(readers::parse_off(bytes, name), name);
+    case Format::stl:
+      return clean(readers::parse_stl(bytes, name), name);
+  }
+  throw InvalidInput(name, "unknown mesh format (expected .ply, .obj, .off or .stl)");
+}
+
+const std::vector<std::string>& mesh_extensions() {
+  static const std::vector<std::string> extensions{".ply", ".obj", ".off", ".stl"};
+  return extensions;
+}
+
+}  // namespace sherd
