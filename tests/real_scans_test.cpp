@@ -1,0 +1,111 @@
+// End to end on the real laser scans of ../shared/data/real/ (Huang et al.,
+// SIGGRAPH 2006), when that folder is there. They carry no labels, so the
+// tests check what holds without them: every face is one connected region,
+// runs repeat exactly, and the large smooth planar face of brick_part02
+// comes out as one original face.
+#include "sherd/io/read_mesh.h"
+#include "sherd/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+namespace sherd {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path real_data() {
+  if (const char* env = std::getenv("SHERD_REAL_DATA")) return env;
+  return SHERD_REAL_DATA;
+}
+
+class RealScan : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    path_ = real_data() / GetParam();
+    if (!fs::exists(path_)) GTEST_SKIP() << path_ << " not found";
+  }
+  fs::path path_;
+};
+
+TEST_P(RealScan, EveryFaceIsOneConnectedRegion) {
+  const LoadedMesh in = read_mesh(path_);
+  const SegmentResult r = segment(in.mesh);
+  const Csr neighbours = vertex_neighbours(in.mesh);
+  std::vector<int> components(r.labels.count, 0);
+  std::vector<std::uint8_t> seen(in.mesh.vertex_count(), 0);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t v = 0; v < in.mesh.vertex_count(); ++v) {
+    const std::int32_t f = r.labels.face_of_vertex[v];
+    if (f < 0 || seen[v]) continue;
+    ++components[f];
+    seen[v] = 1;
+    stack.assign(1, v);
+    while (!stack.empty()) {
+      const std::uint32_t w = stack.back();
+      stack.pop_back();
+      for (std::uint32_t u : neighbours[w])
+        if (!seen[u] && r.labels.face_of_vertex[u] == f) seen[u] = 1, stack.push_back(u);
+    }
+  }
+  for (std::int32_t f = 0; f < r.labels.count; ++f) EXPECT_EQ(components[f], 1) << "face " << f;
+  EXPECT_GE(r.labels.count, 2);
+}
+
+TEST_P(RealScan, RunsRepeatExactly) {
+  const LoadedMesh in = read_mesh(path_);
+  const SegmentResult a = segment(in.mesh);
+  const SegmentResult b = segment(in.mesh);
+  EXPECT_EQ(a.labels.face_of_vertex, b.labels.face_of_vertex);
+  EXPECT_EQ(a.fracture, b.fracture);
+  EXPECT_EQ(a.roughness, b.roughness);
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i) EXPECT_EQ(a.lines[i].vertices, b.lines[i].vertices);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scans, RealScan,
+                         ::testing::Values("brick_part02.obj", "cake_part04.obj", "head_part01.obj",
+                                           "venus_part02.obj"));
+
+TEST(RealBrick, LargePlanarFaceIsOneOriginalFace) {
+  const fs::path path = real_data() / "brick_part02.obj";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " not found";
+  const LoadedMesh in = read_mesh(path);
+  const Csr neighbours = vertex_neighbours(in.mesh);
+  const double l = mean_edge_length(in.mesh, neighbours);
+  // The plane was found once by RANSAC on the raw vertices (3000 trials,
+  // inliers within 0.3 ℓ, refined by least squares): 1641 vertices, mean
+  // residual 0.085 ℓ. Its interior: on-plane vertices whose whole 2-ring is
+  // on the plane too.
+  const Vec3 normal(0.0600139f, 0.9980997f, -0.0139739f);
+  const double offset = 1.7385319;
+  std::vector<std::uint8_t> on_plane(in.mesh.vertex_count());
+  for (std::size_t v = 0; v < on_plane.size(); ++v)
+    on_plane[v] = std::abs(in.mesh.positions[v].dot(normal) - offset) < 0.3 * l;
+  std::vector<std::uint8_t> interior = on_plane;
+  for (int ring = 0; ring < 2; ++ring) {
+    std::vector<std::uint8_t> next = interior;
+    for (std::size_t v = 0; v < next.size(); ++v)
+      for (std::uint32_t u : neighbours[v]) next[v] &= interior[u];
+    interior.swap(next);
+  }
+  const SegmentResult r = segment(in.mesh);
+  std::map<std::int32_t, std::size_t> votes;
+  std::size_t total = 0;
+  for (std::size_t v = 0; v < interior.size(); ++v)
+    if (interior[v]) ++votes[r.labels.face_of_vertex[v]], ++total;
+  ASSERT_GT(total, 1000u);
+  const auto best = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; });
+  EXPECT_EQ(best->second, total) << "the plane's interior is split over " << votes.size() << " faces";
+  EXPECT_FALSE(r.fracture[best->first]);
+  // And the face is that plane, not the plane plus its neighbours.
+  std::size_t face_size = 0;
+  for (std::int32_t f : r.labels.face_of_vertex) face_size += f == best->first;
+  EXPECT_LT(face_size, 1.3 * 1756);
+}
+
+}  // namespace
+}  // namespace sherd
