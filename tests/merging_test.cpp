@@ -1,0 +1,174 @@
+// Stage 7, merging by rules a (similar normals), b (enclosed fracture) and
+// c (cylinder), on column bands of grids (tests/grids.h).
+#include "sherd/merging.h"
+
+#include "grids.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sherd {
+namespace {
+
+/// Per-vertex 0/1 from a predicate on the column.
+std::vector<std::uint8_t> by_column(const test::Grid& g, const std::function<bool(int)>& on) {
+  std::vector<std::uint8_t> out(g.size());
+  for (std::uint32_t v = 0; v < g.size(); ++v) out[v] = on(g.col(v));
+  return out;
+}
+
+MergeResult merge(const test::Grid& g, const FaceLabels& labels, const std::vector<std::uint8_t>& fracture,
+                  const std::vector<std::uint8_t>& rough, const MergingParams& params = {}) {
+  return merge_faces(labels, fracture, g.normals(), g.neighbours, rough, params);
+}
+
+/// Flat 11×5 grid: face 0 = columns 0..4, face 1 = columns 5..10.
+struct FlatPair {
+  test::Grid g = test::grid(10, 4);
+  FaceLabels labels = g.labels([](int i, int) { return i <= 4 ? 0 : 1; });
+};
+
+TEST(Merging, CoplanarOriginalFacesMergeByRuleA) {
+  // Normals equal: angle 0 < γ = 20 → one face by rule a. γ = 0 (0 < 0 is
+  // false) or rule a off keeps two; the cylinder rule is off there, as the
+  // smooth seam would merge them too.
+  FlatPair c;
+  const std::vector<std::uint8_t> smooth(c.g.size(), 0);
+  const MergeResult r = merge(c.g, c.labels, {0, 0}, smooth);
+  EXPECT_EQ(r.labels.count, 1);
+  EXPECT_EQ(r.similar_merges, 1u);
+  EXPECT_EQ(r.labels.face_of_vertex, std::vector<std::int32_t>(c.g.size(), 0));
+  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, smooth, {.gamma = 0, .cylinder_rule = false}).labels.count, 2);
+  EXPECT_EQ(
+      merge(c.g, c.labels, {0, 0}, smooth, {.similar_normals = false, .cylinder_rule = false}).labels.count,
+      2);
+}
+
+TEST(Merging, OriginalAndFractureDoNotMergeByRuleA) {
+  // Same normal, different types: not rule a; the fracture face's only
+  // neighbour is original, not rule b; not both original, not rule c.
+  FlatPair c;
+  const MergeResult r = merge(c.g, c.labels, {0, 1}, by_column(c.g, [](int i) { return i >= 5; }));
+  EXPECT_EQ(r.labels.count, 2);
+  EXPECT_EQ(r.fracture, (std::vector<std::uint8_t>{0, 1}));
+  EXPECT_EQ(r.similar_merges + r.enclosed_merges + r.cylinder_merges, 0u);
+}
+
+TEST(Merging, EnclosedFractureFaceMergesByRuleB) {
+  // Ridge profile z = 0 (i ≤ 6), i − 6 (6..12), 18 − i (i ≥ 12): A =
+  // columns 0..5 original (+z), F1 = columns 6..11 fracture (rising, ≈45°),
+  // F2 = columns 12..18 fracture (falling, ≈−45°). F1–F2 differ by ≈80-90°,
+  // far over γ, but F2's only neighbour is F1, a fracture face → merged by
+  // rule b. F1 has two neighbours (A, F2) and A–F1 differ in type: nothing
+  // else merges. Without rule b the three faces stay.
+  const auto g = test::grid(18, 4, 1.0, [](int i, int) {
+    return i <= 6 ? 0.0 : i <= 12 ? i - 6.0 : 18.0 - i;
+  });
+  const FaceLabels labels = g.labels([](int i, int) { return i <= 5 ? 0 : i <= 11 ? 1 : 2; });
+  const auto rough = by_column(g, [](int i) { return i >= 6; });
+  const MergeResult r = merge(g, labels, {0, 1, 1}, rough);
+  EXPECT_EQ(r.labels.count, 2);
+  EXPECT_EQ(r.enclosed_merges, 1u);
+  EXPECT_EQ(r.similar_merges, 0u);
+  EXPECT_EQ(r.fracture, (std::vector<std::uint8_t>{0, 1}));
+  for (std::uint32_t v = 0; v < g.size(); ++v) EXPECT_EQ(r.labels.face_of_vertex[v], g.col(v) <= 5 ? 0 : 1);
+  EXPECT_EQ(merge(g, labels, {0, 1, 1}, rough, {.enclosed_fracture = false}).labels.count, 3);
+}
+
+/// 13×7 grid folded 60° at column 6: A = columns 0..6 (≈ +z), B = columns
+/// 7..12 (60°): ≈55° apart, over γ. The seam is A's column 6 and B's
+/// column 7: 14 vertices.
+struct Fold {
+  test::Grid g = test::folded_grid(12, 6, 6, std::sqrt(3.0));
+  FaceLabels labels = g.labels([](int i, int) { return i <= 6 ? 0 : 1; });
+};
+
+TEST(Merging, CylinderRuleMergesOriginalFacesAcrossASmoothSeam) {
+  Fold c;
+  const std::vector<std::uint8_t> smooth(c.g.size(), 0), rough(c.g.size(), 1);
+  // Smooth seam: share 14/14 > ρ = 0.5 → one face by rule c.
+  const MergeResult r = merge(c.g, c.labels, {0, 0}, smooth);
+  EXPECT_EQ(r.labels.count, 1);
+  EXPECT_EQ(r.cylinder_merges, 1u);
+  EXPECT_EQ(r.similar_merges, 0u);
+  // Rough seam: share 0 → two faces.
+  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, rough).labels.count, 2);
+  // Rough on A's seam column only: 7/14 = 0.5, not above ρ = 0.5; above 0.4.
+  const auto half = by_column(c.g, [](int i) { return i == 6; });
+  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, half).labels.count, 2);
+  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, half, {.rho = 0.4}).labels.count, 1);
+}
+
+TEST(Merging, CylinderRuleNeverMergesFractureFaces) {
+  // Smooth seam, but fracture on one or both sides (rule b off, as two lone
+  // fracture faces would merge by it).
+  Fold c;
+  const std::vector<std::uint8_t> smooth(c.g.size(), 0);
+  const MergingParams no_b{.enclosed_fracture = false};
+  EXPECT_EQ(merge(c.g, c.labels, {1, 1}, smooth, no_b).labels.count, 2);
+  EXPECT_EQ(merge(c.g, c.labels, {0, 1}, smooth, no_b).labels.count, 2);
+  EXPECT_EQ(merge(c.g, c.labels, {1, 0}, smooth, no_b).labels.count, 2);
+}
+
+TEST(Merging, DeterministicWithCompactIds) {
+  // Flat 12×3 grid, six bands of two columns, types O O F F O O, ids
+  // shuffled (band b has id {4,2,5,0,3,1}[b]); rough exactly on F bands.
+  // Rule a joins bands 0+1, 2+3, 4+5 (equal normals, same type); the
+  // middle fracture face has two neighbours (no rule b) and the two
+  // original faces do not touch (no rule c). Compacted by first vertex:
+  // bands → 0 0 1 1 2 2, types 0 1 0.
+  const auto g = test::grid(11, 2);
+  constexpr int id_of_band[6] = {4, 2, 5, 0, 3, 1};
+  const FaceLabels labels = g.labels([&](int i, int) { return id_of_band[i / 2]; });
+  const std::vector<std::uint8_t> fracture = {1, 0, 0, 0, 0, 1};  // by id: ids 0 and 5 are bands 3 and 2
+  const auto rough = by_column(g, [](int i) { return i / 2 == 2 || i / 2 == 3; });
+  const MergeResult r = merge(g, labels, fracture, rough);
+  EXPECT_EQ(r.labels.count, 3);
+  EXPECT_EQ(r.similar_merges, 3u);
+  EXPECT_EQ(r.fracture, (std::vector<std::uint8_t>{0, 1, 0}));
+  for (std::uint32_t v = 0; v < g.size(); ++v) EXPECT_EQ(r.labels.face_of_vertex[v], g.col(v) / 4) << v;
+  const MergeResult again = merge(g, labels, fracture, rough);
+  EXPECT_EQ(again.labels.face_of_vertex, r.labels.face_of_vertex);
+  EXPECT_EQ(again.fracture, r.fracture);
+}
+
+// KNOWN FAILURE (bug reported, library not changed): merge_best_first
+// re-checks a candidate only when one of its faces is no longer a root
+// (`ra != a || rb != b`). Union by rank keeps one of the two roots, so a
+// face that grew in this pass but kept its id is not re-checked: below,
+// B∪C keeps root B, the A–B candidate (16°, judged before the merge) is
+// taken as is, and A joins B∪C although they are 21° apart (> γ = 20).
+// The result then depends on which root union by rank keeps.
+TEST(Merging, BestPairFirstAndRecheckedAfterAMerge) {
+  // Flat 12×3 grid, three bands of 4 columns (12 vertices each), normals by
+  // hand: A +16°, B 0°, C −10° (about y). Candidates: B–C 10°, A–B 16°.
+  // Best first: B–C merge, their normal is the bisector −5°; A–B is then
+  // checked against B∪C: 21° ≥ γ = 20, refused. Two faces. (Taking A–B
+  // first would give A∪B at +8° and then 18° < 20 to C: one face.)
+  const auto g = test::grid(11, 2);
+  const auto tilt = [](float degrees) {
+    const float r = degrees * std::numbers::pi_v<float> / 180;
+    return Vec3(std::sin(r), 0, std::cos(r));
+  };
+  std::vector<Vec3> normals(g.size());
+  std::vector<std::int32_t> expected(g.size());
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    normals[v] = tilt(g.col(v) < 4 ? 16.0f : g.col(v) < 8 ? 0.0f : -10.0f);
+    expected[v] = g.col(v) < 4 ? 0 : 1;
+  }
+  const std::vector<std::uint8_t> smooth(g.size(), 0);
+  // Ids A 0, B 1, C 2 (B∪C keeps root B: fails), and A 0, B 2, C 1 (B∪C
+  // keeps root C, so A–B is re-checked: passes). Same faces, same answer.
+  for (const bool swapped : {false, true}) {
+    const FaceLabels labels = g.labels([&](int i, int) { return swapped && i >= 4 ? 3 - i / 4 : i / 4; });
+    const MergeResult r = merge_faces(labels, std::vector<std::uint8_t>{0, 0, 0}, normals, g.neighbours,
+                                      smooth, {.cylinder_rule = false});
+    EXPECT_EQ(r.labels.count, 2) << (swapped ? "B, C ids swapped" : "ids A 0, B 1, C 2");
+    EXPECT_EQ(r.similar_merges, 1u);
+    EXPECT_EQ(r.labels.face_of_vertex, expected);
+  }
+}
+
+}  // namespace
+}  // namespace sherd
