@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sherd::cli::add_segment_command(app);
   sherd::cli::add_synth_command(app);
   sherd::cli::add_eval_command(app);
+  sherd::cli::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

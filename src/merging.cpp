@@ -96,16 +96,19 @@ std::size_t merge_best_first(std::span<const Seam> seams, FaceForest& forest, Ac
   }
   std::sort(candidates.begin(), candidates.end());
   std::size_t merged = 0;
+  std::vector<std::uint8_t> grew;  // per root: merged with something in this pass
   for (const auto& [angle, a, b, index] : candidates) {
     const std::uint32_t ra = forest.find(a), rb = forest.find(b);
     if (ra == rb) continue;
-    // A side that grew in this pass has a new normal: check again, with the
-    // seam statistics of the original pair.
+    // A side that grew in this pass (even keeping its id) has a new normal:
+    // check again, with the seam statistics of the original pair.
+    if (grew.size() <= std::max(ra, rb)) grew.resize(std::max(ra, rb) + 1, 0);
     Seam now = seams[index];
     now.a = ra;
     now.b = rb;
-    if ((ra != a || rb != b) && !accept(now, forest.normal(ra), forest.normal(rb))) continue;
+    if ((grew[ra] || grew[rb]) && !accept(now, forest.normal(ra), forest.normal(rb))) continue;
     forest.unite(ra, rb);
+    grew[forest.find(ra)] = 1;
     ++merged;
   }
   return merged;

@@ -9,7 +9,7 @@
 
 namespace sherd {
 
-Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary) {
+Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge) {
   const std::size_t n = mesh.vertex_count();
   // Every triangle offers each corner its two other corners; rows are then
   // sorted and deduplicated in place and compacted, all in flat arrays.
@@ -27,7 +27,7 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary) 
   // After sorting a row, a neighbour listed once shares a single triangle
   // with v: the edge is on an open boundary.
   std::vector<std::uint32_t> unique_count(n, 0);
-  if (on_boundary) on_boundary->assign(n, 0);
+  std::vector<std::uint8_t> raw_boundary(boundary_edge ? raw.size() : 0, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       auto* first = raw.data() + count[v];
@@ -37,7 +37,7 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary) 
       for (auto* it = first; it != last;) {
         auto* run = it;
         while (run != last && *run == *it) ++run;
-        if (on_boundary && run - it == 1) (*on_boundary)[v] = 1;
+        if (boundary_edge) raw_boundary[count[v] + kept] = run - it == 1;
         first[kept++] = *it;
         it = run;
       }
@@ -49,9 +49,13 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary) 
   csr.offsets[0] = 0;
   for (std::size_t v = 0; v < n; ++v) csr.offsets[v + 1] = csr.offsets[v] + unique_count[v];
   csr.items.resize(csr.offsets[n]);
+  if (boundary_edge) boundary_edge->resize(csr.items.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v)
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
       std::copy_n(raw.data() + count[v], unique_count[v], csr.items.data() + csr.offsets[v]);
+      if (boundary_edge)
+        std::copy_n(raw_boundary.data() + count[v], unique_count[v], boundary_edge->data() + csr.offsets[v]);
+    }
   });
   return csr;
 }

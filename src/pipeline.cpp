@@ -103,13 +103,13 @@ PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const R
     p.order = spatial_order(mesh);
     p.mesh = reorder(mesh, p.order);
   });
-  std::vector<std::uint8_t> boundary;
+  std::vector<std::uint8_t> boundary_edge;
   timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh, &boundary);
+    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
     p.triangles_of_vertex = vertex_triangles(p.mesh);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
-  p.smoothed = timed(t, "smoothing", [&] { return laplace_smooth(p.mesh.positions, p.neighbours, boundary, smoothing); });
+  p.smoothed = timed(t, "smoothing", [&] { return laplace_smooth(p.mesh.positions, p.neighbours, boundary_edge, smoothing); });
   p.normals = timed(t, "normals", [&] { return vertex_normals(p.smoothed, p.mesh.triangles, p.triangles_of_vertex); });
   p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
   timed(t, "roughness", [&] {
@@ -122,7 +122,8 @@ PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const R
 SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   validate(params);
   if (params.smoothing.iterations != p.smoothing.iterations ||
-      params.roughness.ball_radius != p.roughness_params.ball_radius)
+      params.roughness.ball_radius != p.roughness_params.ball_radius ||
+      params.roughness.connected_ball != p.roughness_params.connected_ball)
     throw InvalidParams("segment: smoothing and ball radius differ from those the mesh was prepared with");
   SegmentResult r;
   auto& t = r.timings;

@@ -4,6 +4,10 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
+#include <limits>
+#include <unordered_map>
+
 namespace sherd {
 
 std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<const Vec3> normals,
@@ -28,9 +32,57 @@ std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<con
   return energy;
 }
 
+namespace {
+
+/// Mean of `energy` over the whole Euclidean ball around every vertex, from
+/// a uniform grid of cells one radius wide (the ablation of the connected
+/// ball), optionally only over vertices of p's own face.
+std::vector<float> integrate_over_euclidean_ball(std::span<const Vec3> positions, std::span<const float> energy,
+                                                 float radius, std::span<const std::int32_t> face) {
+  const std::size_t n = positions.size();
+  Vec3 low = Vec3::Constant(std::numeric_limits<float>::max());
+  for (const Vec3& p : positions) low = low.cwiseMin(p);
+  const auto cell_of = [&](const Vec3& p) {
+    const Vec3 c = (p - low) / radius;
+    return std::array<std::int64_t, 3>{std::int64_t(c.x()), std::int64_t(c.y()), std::int64_t(c.z())};
+  };
+  const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return (std::uint64_t(x) << 42) ^ (std::uint64_t(y) << 21) ^ std::uint64_t(z);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const auto c = cell_of(positions[v]);
+    cells[key(c[0], c[1], c[2])].push_back(v);
+  }
+  const float radius2 = radius * radius;
+  std::vector<float> integrated(n, 0.0f);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+    for (std::size_t p = range.begin(); p != range.end(); ++p) {
+      const auto c = cell_of(positions[p]);
+      double sum = 0;
+      std::size_t count = 0;
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const auto it = cells.find(key(c[0] + dx, c[1] + dy, c[2] + dz));
+            if (it == cells.end()) continue;
+            for (std::uint32_t q : it->second)
+              if ((face.empty() || face[q] == face[p]) && (positions[q] - positions[p]).squaredNorm() <= radius2)
+                sum += energy[q], ++count;
+          }
+      integrated[p] = static_cast<float>(sum / static_cast<double>(count));
+    }
+  });
+  return integrated;
+}
+
+}  // namespace
+
 std::vector<float> integrate_over_ball(std::span<const Vec3> positions, std::span<const float> energy,
                                        const Csr& neighbours, double mean_edge, const RoughnessParams& params,
                                        std::span<const std::int32_t> face) {
+  if (!params.connected_ball)
+    return integrate_over_euclidean_ball(positions, energy, static_cast<float>(params.ball_radius * mean_edge), face);
   const std::size_t n = positions.size();
   const auto radius2 = static_cast<float>(params.ball_radius * params.ball_radius * mean_edge * mean_edge);
   // Per thread: a visit stamp per vertex (no clearing between balls) and

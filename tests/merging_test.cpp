@@ -133,13 +133,11 @@ TEST(Merging, DeterministicWithCompactIds) {
   EXPECT_EQ(again.fracture, r.fracture);
 }
 
-// KNOWN FAILURE (bug reported, library not changed): merge_best_first
-// re-checks a candidate only when one of its faces is no longer a root
-// (`ra != a || rb != b`). Union by rank keeps one of the two roots, so a
-// face that grew in this pass but kept its id is not re-checked: below,
-// B∪C keeps root B, the A–B candidate (16°, judged before the merge) is
-// taken as is, and A joins B∪C although they are 21° apart (> γ = 20).
-// The result then depends on which root union by rank keeps.
+// A face that grew in a pass must be re-checked even when it kept its id
+// (a bug this test found, now fixed): below, B∪C keeps root B; judged on
+// the state before that merge, A–B (16°) would be taken, and A would join
+// B∪C although they are 21° apart (> γ = 20), depending on which root union
+// by rank keeps.
 TEST(Merging, BestPairFirstAndRecheckedAfterAMerge) {
   // Flat 12×3 grid, three bands of 4 columns (12 vertices each), normals by
   // hand: A +16°, B 0°, C −10° (about y). Candidates: B–C 10°, A–B 16°.

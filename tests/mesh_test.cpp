@@ -38,11 +38,13 @@ TEST(Mesh, MeanEdgeLengthCountsEachEdgeOnce) {
   EXPECT_NEAR(mean_edge_length(m, vertex_neighbours(m)), (4.0 + std::sqrt(2.0)) / 5.0, 1e-6);
 }
 
-TEST(Mesh, OpenSquareHasAllVerticesOnBoundary) {
+TEST(Mesh, OpenSquareHasEveryEdgeButTheDiagonalOnBoundary) {
   const Mesh m = unit_square();
   std::vector<std::uint8_t> b;
-  (void)vertex_neighbours(m, &b);
-  EXPECT_EQ(b, (std::vector<std::uint8_t>{1, 1, 1, 1}));
+  const Csr n = vertex_neighbours(m, &b);
+  ASSERT_EQ(b.size(), n.items.size());
+  // Rows: 0:{1,2,3} 1:{0,2} 2:{0,1,3} 3:{0,2}; only 0–2 has two triangles.
+  EXPECT_EQ(b, (std::vector<std::uint8_t>{1, 0, 1, 1, 1, 0, 1, 1, 1, 1}));
 }
 
 TEST(Mesh, ClosedTetrahedronHasNoBoundary) {
@@ -51,7 +53,7 @@ TEST(Mesh, ClosedTetrahedronHasNoBoundary) {
   m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
   std::vector<std::uint8_t> b;
   (void)vertex_neighbours(m, &b);
-  EXPECT_EQ(b, (std::vector<std::uint8_t>{0, 0, 0, 0}));
+  EXPECT_EQ(b, std::vector<std::uint8_t>(12, 0));
 }
 
 TEST(Mesh, EmptyMeshHasNoRows) {

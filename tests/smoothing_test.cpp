@@ -12,10 +12,18 @@
 namespace sherd {
 namespace {
 
+/// vertex_neighbours' open-boundary flag per CSR item of g.neighbours.
 std::vector<std::uint8_t> boundary(const test::Grid& g) {
-  std::vector<std::uint8_t> on_boundary;
-  (void)vertex_neighbours(g.mesh, &on_boundary);
-  return on_boundary;
+  std::vector<std::uint8_t> boundary_edge;
+  (void)vertex_neighbours(g.mesh, &boundary_edge);
+  return boundary_edge;
+}
+
+/// Whether vertex v has an open-boundary edge.
+bool on_boundary(const test::Grid& g, const std::vector<std::uint8_t>& boundary_edge, std::uint32_t v) {
+  for (std::uint32_t k = g.neighbours.offsets[v]; k < g.neighbours.offsets[v + 1]; ++k)
+    if (boundary_edge[k]) return true;
+  return false;
 }
 
 TEST(Smoothing, PlanarGridStaysPlanar) {
@@ -87,15 +95,14 @@ TEST(Smoothing, BoundaryVerticesStayOnTheirLine) {
   EXPECT_EQ(one[g.at(n, n)], Vec3(n - 0.5f, n - 0.5f, 0.0f));
 }
 
-// KNOWN FAILURE (bug reported, library not changed): a border vertex also
-// averages a neighbour that is a border vertex across an *interior* edge.
-// Corner (0,n) has one triangle, (0,n−1), (1,n), (0,n); its edge
+// A border vertex must not average a neighbour that is a border vertex
+// across an *interior* edge (a bug this test found, now fixed). Corner (0,n) has one triangle, (0,n−1), (1,n), (0,n); its edge
 // (0,n−1)–(1,n) is the diagonal of cell (0,n−1), shared by the cell's two
 // triangles, so it is interior although both ends are on the border (same
 // at corner (n,0) with (n−1,0)–(n,1)). Along the border, the neighbours of
 // (1,n) are (0,n) and (2,n): by the rule it stays at (1,n,0).
-// smoothing.cpp tests `is_boundary[u]` (any border vertex), so (1,n) also
-// takes (0,n−1) and moves inwards to (2/3, n−1/3, 0): the open border
+// Testing "u is a border vertex" instead of "u–v is a border edge", (1,n)
+// also takes (0,n−1) and moves inwards to (2/3, n−1/3, 0): the open border
 // shrinks, which the rule is there to prevent. After 3 steps the cut then
 // reaches (3,n), (n,3), (5,0), (0,5), which a border-edge rule leaves in
 // place (a corner's own cut reaches one border vertex further per step).
@@ -103,7 +110,7 @@ TEST(Smoothing, BorderVertexIgnoresInteriorChord) {
   const int n = 8;
   const auto g = bumpy_grid(n);
   const auto b = boundary(g);
-  ASSERT_TRUE(b[g.at(0, n - 1)] && b[g.at(1, n)]);
+  ASSERT_TRUE(on_boundary(g, b, g.at(0, n - 1)) && on_boundary(g, b, g.at(1, n)));
   const auto one = laplace_smooth(g.mesh.positions, g.neighbours, b, {.iterations = 1});
   for (std::uint32_t v : {g.at(1, n), g.at(0, n - 1), g.at(n, 1), g.at(n - 1, 0)})
     EXPECT_EQ(one[v], g.mesh.positions[v]) << "vertex " << v;

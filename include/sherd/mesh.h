@@ -43,9 +43,10 @@ struct Csr {
 };
 
 /// The 1-ring N(v) of every vertex: its distinct edge neighbours, sorted.
-/// With `on_boundary`, also flags the vertices on an open boundary (an edge
-/// used by one triangle only), found for free while the rows are built.
-[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* on_boundary = nullptr);
+/// With `boundary_edge`, also flags every open-boundary edge (used by one
+/// triangle only), one flag per CSR item, found for free while the rows are
+/// built.
+[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge = nullptr);
 
 /// The triangles incident to every vertex, in triangle order.
 [[nodiscard]] Csr vertex_triangles(const Mesh& mesh);

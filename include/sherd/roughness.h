@@ -20,6 +20,9 @@ struct RoughnessParams {
   /// picks it "based on the noise level"). Default chosen by the quality
   /// sweep (bench/README.md).
   double ball_radius = 3.0;
+  /// N_r(p) connected through mesh edges inside the ball (SPEC). false: the
+  /// whole Euclidean ball B_r(p), for the ablation that shows why.
+  bool connected_ball = true;
 };
 
 /// e_k(p)·ℓ² for every vertex (0 for isolated vertices). With `face` given,

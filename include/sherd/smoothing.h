@@ -19,10 +19,11 @@ struct SmoothingParams {
   int iterations = 3;
 };
 
-/// Positions after `params.iterations` umbrella steps. Vertices without
-/// neighbours stay where they are.
+/// Positions after `params.iterations` umbrella steps; `boundary_edge` is
+/// vertex_neighbours' flag per CSR item (empty: a closed mesh). Vertices
+/// without neighbours stay where they are.
 [[nodiscard]] std::vector<Vec3> laplace_smooth(std::span<const Vec3> positions, const Csr& neighbours,
-                                               std::span<const std::uint8_t> is_boundary,
+                                               std::span<const std::uint8_t> boundary_edge,
                                                const SmoothingParams& params = {});
 
 }  // namespace sherd

@@ -21,6 +21,7 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("noise_face_size", p.noise.min_vertices, "K: faces with fewer vertices merge into a neighbour (paper: 10)");
   visit("thin_face_width", p.thin.min_width, "faces narrower than this many rings dissolve (0: off)");
   visit("ball_radius", p.roughness.ball_radius, "r: roughness ball radius, in mean edge lengths");
+  visit("connected_ball", p.roughness.connected_ball, "roughness ball connected through the mesh (0: Euclidean)");
   visit("roughness_floor", p.threshold.log_floor, "automatic threshold: floor under e_kr before the log");
   visit("roughness_threshold_min", p.threshold.minimum, "automatic threshold: smallest value");
   visit("roughness_threshold_max", p.threshold.maximum, "automatic threshold: largest value");

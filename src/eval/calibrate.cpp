@@ -1,0 +1,103 @@
+#include "sherd/calibrate.h"
+
+#include "sherd/errors.h"
+#include "sherd/io/params_json.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace sherd {
+
+double calibration_objective(std::span<const EvalScores> scores) {
+  if (scores.empty()) return 0;
+  double sum = 0;
+  for (const EvalScores& s : scores) sum += s.fracture_balanced_accuracy + s.adjusted_rand_index;
+  return sum / static_cast<double>(scores.size());
+}
+
+FragmentSet::FragmentSet(std::vector<LabelledFragment> fragments) : fragments_(std::move(fragments)) {}
+
+std::vector<EvalScores> FragmentSet::score(const SegmentParams& params) {
+  validate(params);
+  const bool stale = prepared_.size() != fragments_.size() ||
+                     prepared_smoothing_.iterations != params.smoothing.iterations ||
+                     prepared_roughness_.ball_radius != params.roughness.ball_radius ||
+                     prepared_roughness_.connected_ball != params.roughness.connected_ball;
+  if (stale) {
+    prepared_.resize(fragments_.size());
+    tbb::parallel_for(std::size_t{0}, fragments_.size(), [&](std::size_t i) {
+      prepared_[i] = prepare(fragments_[i].mesh, params.smoothing, params.roughness);
+    });
+    prepared_smoothing_ = params.smoothing;
+    prepared_roughness_ = params.roughness;
+  }
+  std::vector<EvalScores> scores(fragments_.size());
+  tbb::parallel_for(std::size_t{0}, fragments_.size(), [&](std::size_t i) {
+    const LabelledFragment& f = fragments_[i];
+    const SegmentResult r = segment(prepared_[i], params);
+    std::vector<std::uint8_t> fracture(f.mesh.vertex_count(), 0);
+    for (std::size_t v = 0; v < fracture.size(); ++v)
+      if (r.labels.face_of_vertex[v] >= 0) fracture[v] = r.fracture[r.labels.face_of_vertex[v]];
+    scores[i] = evaluate(f.mesh, f.gt_facet, f.gt_fracture, r.labels.face_of_vertex, fracture, r.edge);
+  });
+  return scores;
+}
+
+std::vector<CalibrationAxis> default_calibration_axes() {
+  std::vector<double> thresholds;
+  for (int i = 0; i <= 16; ++i) thresholds.push_back(0.002 * std::pow(10.0, i / 8.0));  // 0.002 … 0.2
+  return {
+      {"roughness_threshold", thresholds},
+      {"tau", {0.3, 0.4, 0.5, 0.6, 0.7}},
+      {"beta", {6, 8, 10, 12, 14, 16, 20}},
+      {"gamma", {10, 15, 20, 25, 30, 40}},
+      {"rho", {0.3, 0.4, 0.5, 0.6, 0.7, 0.8}},
+      {"omega", {0.2, 0.35, 0.5, 0.65, 0.8}},
+  };
+}
+
+void set_param(SegmentParams& params, const std::string& name, double value) {
+  if (name == "roughness_threshold") {
+    params.threshold.fixed = value;
+    return;
+  }
+  bool found = false;
+  for_each_param(params, [&](const char* key, auto& field, const char*) {
+    if (name != key) return;
+    found = true;
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, bool>) field = value != 0;
+    else if constexpr (std::is_integral_v<T>) field = static_cast<T>(std::lround(value));
+    else field = static_cast<T>(value);
+  });
+  if (!found) throw InvalidParams("unknown parameter " + name);
+}
+
+CalibrationResult calibrate(FragmentSet& set, const SegmentParams& start, std::span<const CalibrationAxis> axes,
+                            int rounds, const std::function<void(const CalibrationStep&)>& progress) {
+  CalibrationResult best{start, calibration_objective(set.score(start)), {}};
+  for (int round = 0; round < rounds; ++round) {
+    bool improved = false;
+    for (const CalibrationAxis& axis : axes) {
+      for (double value : axis.candidates) {
+        SegmentParams trial = best.params;
+        set_param(trial, axis.name, value);
+        const double objective = calibration_objective(set.score(trial));
+        const CalibrationStep step{axis.name, value, objective};
+        best.tried.push_back(step);
+        if (progress) progress(step);
+        // Strictly better only: ties keep the earlier (current) value.
+        if (objective > best.objective + 1e-9) {
+          best.params = trial;
+          best.objective = objective;
+          improved = true;
+        }
+      }
+    }
+    if (!improved) break;
+  }
+  return best;
+}
+
+}  // namespace sherd
