@@ -8,19 +8,15 @@
 #include "sherd/calibrate.h"
 #include "sherd/errors.h"
 #include "sherd/io/params_json.h"
-#include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <memory>
 
 namespace sherd::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct CalibrateOptions {
   std::vector<std::string> inputs;
@@ -29,34 +25,10 @@ struct CalibrateOptions {
   int rounds = 3;
 };
 
-/// A labelled PLY as a LabelledFragment.
-/// \throw InvalidInput when gt_facet or gt_fracture is missing.
-LabelledFragment read_labelled(const fs::path& path) {
-  LoadedMesh in = read_mesh(path);
-  const auto facet = in.vertex_properties.find("gt_facet");
-  const auto fracture = in.vertex_properties.find("gt_fracture");
-  if (facet == in.vertex_properties.end() || fracture == in.vertex_properties.end())
-    throw InvalidInput(path, "not a labelled fragment: needs vertex properties gt_facet and gt_fracture");
-  LabelledFragment f{path.filename().string(), "", std::move(in.mesh), {}, {}};
-  f.gt_facet.assign(facet->second.begin(), facet->second.end());
-  for (double x : fracture->second) f.gt_fracture.push_back(x != 0);
-  return f;
-}
-
 void run(const CalibrateOptions& o) {
   std::vector<LabelledFragment> fragments;
-  for (const std::string& input : o.inputs) {
-    if (fs::is_directory(input)) {
-      std::vector<fs::path> found;
-      for (const auto& entry : fs::directory_iterator(input))
-        if (entry.path().extension() == ".ply" && entry.path().string().find(".segmented.") == std::string::npos)
-          found.push_back(entry.path());
-      std::sort(found.begin(), found.end());
-      for (const auto& p : found) fragments.push_back(read_labelled(p));
-    } else {
-      fragments.push_back(read_labelled(input));
-    }
-  }
+  for (const std::string& input : o.inputs)
+    for (LabelledFragment& f : read_labelled_fragments(input)) fragments.push_back(std::move(f));
   if (fragments.empty()) throw InvalidParams("calibrate: no labelled fragment given");
   const SegmentParams start = o.start.empty() ? SegmentParams{} : read_params_file(o.start);
   FragmentSet set(std::move(fragments));

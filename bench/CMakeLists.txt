@@ -3,3 +3,8 @@
 add_executable(sherd_bench_fragment make_fragment.cpp)
 target_link_libraries(sherd_bench_fragment PRIVATE sherd::sherd fmt::fmt sherd_warnings)
 set_target_properties(sherd_bench_fragment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Quality benchmark on labelled synthetic fragments (see bench/README.md).
+add_executable(sherd_bench_quality quality.cpp)
+target_link_libraries(sherd_bench_quality PRIVATE sherd::sherd sherd_groundtruth fmt::fmt sherd_warnings)
+set_target_properties(sherd_bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

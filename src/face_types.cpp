@@ -10,6 +10,25 @@ std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double 
   return rough;
 }
 
+FaceRoughness face_roughness(const FaceLabels& labels, const Csr& neighbours, std::span<const float> roughness,
+                             const FaceTypeParams& params) {
+  const auto distance = seam_distance(labels, neighbours, params.seam_rings);
+  const Csr members = face_vertices(labels);
+  FaceRoughness result{std::vector<float>(labels.count), std::vector<float>(labels.count)};
+  std::vector<float> sample;
+  for (std::int32_t f = 0; f < labels.count; ++f) {
+    sample.clear();
+    for (std::uint32_t v : members[f])
+      if (distance[v] >= params.seam_rings) sample.push_back(roughness[v]);
+    if (sample.empty())
+      for (std::uint32_t v : members[f]) sample.push_back(roughness[v]);
+    std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+    result.median[f] = sample[sample.size() / 2];
+    result.vertices[f] = static_cast<float>(members.degree(f));
+  }
+  return result;
+}
+
 std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
                                          std::span<const std::uint8_t> rough, const FaceTypeParams& params) {
   const auto distance = seam_distance(labels, neighbours, params.seam_rings);

@@ -14,9 +14,9 @@ namespace {
 /// the merged face's normal sum and type.
 class FaceForest {
  public:
-  FaceForest(std::vector<Vec3> normal_sums, std::span<const std::uint8_t> fracture)
+  FaceForest(std::vector<Vec3> normal_sums, std::vector<float> sizes, std::span<const std::uint8_t> fracture)
       : parent_(normal_sums.size()), rank_(normal_sums.size(), 0), normal_sum_(std::move(normal_sums)),
-        fracture_(fracture.begin(), fracture.end()) {
+        size_(std::move(sizes)), fracture_(fracture.begin(), fracture.end()) {
     std::iota(parent_.begin(), parent_.end(), 0u);
   }
   std::uint32_t find(std::uint32_t f) {
@@ -33,14 +33,22 @@ class FaceForest {
     parent_[b] = a;
     if (rank_[a] == rank_[b]) ++rank_[a];
     normal_sum_[a] += normal_sum_[b];
+    size_[a] += size_[b];
   }
   [[nodiscard]] Vec3 normal(std::uint32_t root) const { return normal_sum_[root].normalized(); }
+  /// Whether the face has a direction at all: the mean of its unit normals
+  /// is at least half a unit long. A face curving all round (a pot's whole
+  /// wall, merged by the cylinder rule) averages to nearly nothing, and its
+  /// "normal" would then be noise that rule a compares as if it meant
+  /// something.
+  [[nodiscard]] bool has_direction(std::uint32_t root) const { return normal_sum_[root].norm() >= 0.5f * size_[root]; }
   [[nodiscard]] bool fracture(std::uint32_t root) const { return fracture_[root] != 0; }
 
  private:
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint8_t> rank_;
   std::vector<Vec3> normal_sum_;
+  std::vector<float> size_;  ///< vertices
   std::vector<std::uint8_t> fracture_;
 };
 
@@ -120,9 +128,10 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
                         std::span<const Vec3> vertex_normals, const Csr& neighbours,
                         std::span<const std::uint8_t> rough, const MergingParams& params) {
   std::vector<Vec3> sums(labels.count, Vec3::Zero());
+  std::vector<float> sizes(labels.count, 0.0f);
   for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
-    if (labels.face_of_vertex[v] >= 0) sums[labels.face_of_vertex[v]] += vertex_normals[v];
-  FaceForest forest(std::move(sums), fracture);
+    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) sums[f] += vertex_normals[v], sizes[f] += 1;
+  FaceForest forest(std::move(sums), std::move(sizes), fracture);
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
 
@@ -130,7 +139,9 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
     auto seams = current_seams(labels, neighbours, rough, forest);
     if (params.similar_normals) {
       const std::size_t m = merge_best_first(seams, forest, [&](const Seam& s, const Vec3& na, const Vec3& nb) {
-        return forest.fracture(forest.find(s.a)) == forest.fracture(forest.find(s.b)) && angle_degrees(na, nb) < gamma;
+        const std::uint32_t a = forest.find(s.a), b = forest.find(s.b);
+        return forest.fracture(a) == forest.fracture(b) && forest.has_direction(a) && forest.has_direction(b) &&
+               angle_degrees(na, nb) < gamma;
       });
       result.similar_merges += m;
       if (m) continue;

@@ -133,15 +133,18 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   r.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
   // The faces are judged on roughness inside each face; the seams (cylinder
   // rule) and the output keep the paper's e_{k,r}, which sees creases.
-  std::vector<float> face_roughness;
+  std::vector<float> restricted;
   if (params.face_types.face_restricted_roughness)
-    face_roughness = timed(t, "face_roughness", [&] {
+    restricted = timed(t, "face_roughness", [&] {
       const auto energy = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge, grown.face_of_vertex);
       return integrate_over_ball(p.smoothed, energy, p.neighbours, p.mean_edge, params.roughness, grown.face_of_vertex);
     });
-  const std::span<const float> judged = params.face_types.face_restricted_roughness ? std::span<const float>(face_roughness)
+  const std::span<const float> judged = params.face_types.face_restricted_roughness ? std::span<const float>(restricted)
                                                                                    : std::span<const float>(p.roughness);
-  r.threshold = timed(t, "threshold", [&] { return choose_rough_threshold(judged, params.threshold); });
+  r.threshold = timed(t, "threshold", [&] {
+    const FaceRoughness faces = face_roughness(grown, p.neighbours, judged, params.face_types);
+    return choose_rough_threshold(faces.median, params.threshold, faces.vertices);
+  });
   r.roughness = p.roughness;
   r.rough = rough_points(p.roughness, r.threshold.value);
   const auto types = timed(t, "face_types", [&] {

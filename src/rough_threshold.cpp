@@ -8,7 +8,8 @@
 
 namespace sherd {
 
-RoughThreshold choose_rough_threshold(std::span<const float> roughness, const RoughThresholdParams& params) {
+RoughThreshold choose_rough_threshold(std::span<const float> roughness, const RoughThresholdParams& params,
+                                      std::span<const float> weights) {
   if (params.fixed) {
     if (!(*params.fixed > 0)) throw InvalidParams("the roughness threshold must be positive");
     return {*params.fixed, false, 0, 0};
@@ -22,9 +23,9 @@ RoughThreshold choose_rough_threshold(std::span<const float> roughness, const Ro
 
   std::array<double, bins> histogram{};
   const double width = (high - low) / bins;
-  for (float e : roughness) {
-    const double x = std::log10(std::max<double>(e, params.log_floor));
-    histogram[std::min(bins - 1, static_cast<int>((x - low) / width))] += 1;
+  for (std::size_t i = 0; i < roughness.size(); ++i) {
+    const double x = std::log10(std::max<double>(roughness[i], params.log_floor));
+    histogram[std::min(bins - 1, static_cast<int>((x - low) / width))] += weights.empty() ? 1.0 : weights[i];
   }
   double total = 0, total_moment = 0, total_square = 0;
   for (int i = 0; i < bins; ++i) {

@@ -96,7 +96,7 @@ TEST(Merging, CylinderRuleMergesOriginalFacesAcrossASmoothSeam) {
   EXPECT_EQ(merge(c.g, c.labels, {0, 0}, rough).labels.count, 2);
   // Rough on A's seam column only: 7/14 = 0.5, not above ρ = 0.5; above 0.4.
   const auto half = by_column(c.g, [](int i) { return i == 6; });
-  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, half).labels.count, 2);
+  EXPECT_EQ(merge(c.g, c.labels, {0, 0}, half, {.rho = 0.5}).labels.count, 2);
   EXPECT_EQ(merge(c.g, c.labels, {0, 0}, half, {.rho = 0.4}).labels.count, 1);
 }
 

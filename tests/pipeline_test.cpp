@@ -55,8 +55,13 @@ TEST(Pipeline, BoxHasSixOriginalFacesAndTwelveCreases) {
   EXPECT_GT(agreement(r, patch, 6), 0.95);
 }
 
+// The walls are 51 and 36 edge lengths in radius: a curved wall bends
+// normals by ℓ/R per edge, so its bending energy is (ℓ/R)² = 0.0004 and
+// 0.0008, below the smallest automatic threshold (0.0015); the rims are 15 ℓ
+// wide. Walls under about 25 ℓ in radius, and faces under about 8 ℓ wide,
+// read as rough (limits noted in bench/README.md).
 TEST(Pipeline, TubeWallsStayOneFaceEach) {
-  auto builder = test::tube(1.0, 0.6, 1.2, 160);
+  auto builder = test::tube(1.0, 0.7, 1.2, 320);
   const auto patch = builder.patch_of_vertex();
   const SegmentResult r = segment(builder.mesh());
   EXPECT_EQ(r.labels.count, 4);
@@ -65,7 +70,7 @@ TEST(Pipeline, TubeWallsStayOneFaceEach) {
 }
 
 TEST(Pipeline, TubeSplitsWithoutCylinderRule) {
-  auto builder = test::tube(1.0, 0.6, 1.2, 160);
+  auto builder = test::tube(1.0, 0.7, 1.2, 320);
   SegmentParams params;
   params.merging.cylinder_rule = false;
   const SegmentResult r = segment(builder.mesh(), params);

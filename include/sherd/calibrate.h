@@ -9,6 +9,7 @@
 #include "sherd/eval.h"
 #include "sherd/pipeline.h"
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,16 @@ struct LabelledFragment {
   std::vector<std::int32_t> gt_facet;
   std::vector<std::uint8_t> gt_fracture;
 };
+
+/// A labelled PLY (vertex properties gt_facet, gt_fracture) as a fragment;
+/// its group is the level of a `sherd synth` file name
+/// (<object>_<level>_<k>.ply), else empty.
+/// \throw InvalidInput when the labels are missing; what read_mesh throws.
+[[nodiscard]] LabelledFragment read_labelled_fragment(const std::filesystem::path& path);
+
+/// A labelled PLY, or every labelled PLY of a folder (sorted by name,
+/// results `*.segmented.ply` left out).
+[[nodiscard]] std::vector<LabelledFragment> read_labelled_fragments(const std::filesystem::path& path);
 
 /// What calibration maximises over a set: mean fracture balanced accuracy
 /// plus mean adjusted Rand index (telling fracture apart and segmenting

@@ -20,7 +20,7 @@ struct FaceTypeParams {
   double tau = 0.5;
   /// Rings along a seam left out of the rough share, the seam itself being
   /// ring 0 (0 = count every vertex, as the paper). Default chosen by the quality sweep (bench/README.md).
-  int seam_rings = 4;
+  int seam_rings = 2;
   /// Judge faces on a roughness whose ball stays inside each face (see
   /// integrate_over_ball) instead of the paper's e_{k,r}. Default on, by
   /// the ablation in bench/README.md.
@@ -29,6 +29,17 @@ struct FaceTypeParams {
 
 /// 1 where e_{k,r} > ϖ.
 [[nodiscard]] std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold);
+
+/// Median roughness of every face over its interior (as classify_faces
+/// counts it), and its vertex count: the sample choose_rough_threshold
+/// splits. With τ = 0.5 a face is fracture exactly when this median
+/// exceeds ϖ.
+struct FaceRoughness {
+  std::vector<float> median;
+  std::vector<float> vertices;
+};
+[[nodiscard]] FaceRoughness face_roughness(const FaceLabels& labels, const Csr& neighbours,
+                                           std::span<const float> roughness, const FaceTypeParams& params = {});
 
 /// 1 for every fracture face.
 [[nodiscard]] std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,

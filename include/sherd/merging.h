@@ -25,7 +25,7 @@ struct MergingParams {
   double gamma = 20.0;
   /// ρ, share of non-rough seam points above which rule c merges (no value
   /// in the paper). Default chosen by the quality sweep (bench/README.md).
-  double rho = 0.5;
+  double rho = 0.3;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off
   bool cylinder_rule = true;    ///< rule c on/off

@@ -16,7 +16,7 @@ namespace sherd {
 struct RegionGrowingParams {
   /// ω, weight of the local term θ against the face term (the paper gives
   /// no value). Default chosen by the quality sweep (bench/README.md).
-  double omega = 0.5;
+  double omega = 0.7;
   /// β, proximity threshold in degrees (no value in the paper). Default
   /// chosen by the quality sweep (bench/README.md).
   double beta = 12.0;

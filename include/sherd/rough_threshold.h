@@ -22,7 +22,7 @@ struct RoughThresholdParams {
   /// Floor under e before taking the log.
   double log_floor = 1e-4;
   /// Smallest automatic ϖ. Default chosen by the quality sweep (bench/README.md).
-  double minimum = 0.02;
+  double minimum = 0.0015;
   /// Largest automatic ϖ. Default chosen by the quality sweep (bench/README.md).
   double maximum = 0.2;
 };
@@ -34,8 +34,12 @@ struct RoughThreshold {
   double separability = 0; ///< between-class / total variance of log e, 0..1
 };
 
-/// ϖ for this mesh, from the roughness of its vertices.
+/// ϖ for this mesh from a sample of roughness values, each counted with its
+/// weight (empty: weight 1). The pipeline passes one value per face — its
+/// interior median — weighted by the face's vertex count (see
+/// face_types.h), which keeps the seam tails of creases out of the split.
 [[nodiscard]] RoughThreshold choose_rough_threshold(std::span<const float> roughness,
-                                                    const RoughThresholdParams& params = {});
+                                                    const RoughThresholdParams& params = {},
+                                                    std::span<const float> weights = {});
 
 }  // namespace sherd

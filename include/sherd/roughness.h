@@ -19,7 +19,7 @@ struct RoughnessParams {
   /// r, radius of the integration ball in mean edge lengths ℓ (the paper
   /// picks it "based on the noise level"). Default chosen by the quality
   /// sweep (bench/README.md).
-  double ball_radius = 3.0;
+  double ball_radius = 2.0;
   /// N_r(p) connected through mesh edges inside the ball (SPEC). false: the
   /// whole Euclidean ball B_r(p), for the ablation that shows why.
   bool connected_ball = true;

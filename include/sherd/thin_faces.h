@@ -17,7 +17,7 @@ namespace sherd {
 struct ThinFaceParams {
   /// Rings a face must reach from its seam to stay (0 = keep every face).
   /// Default chosen by the quality sweep (bench/README.md).
-  int min_width = 3;
+  int min_width = 2;
 };
 
 /// Dissolves the thin faces of `labels` in place (ids compacted after).

@@ -2,12 +2,45 @@
 
 #include "sherd/errors.h"
 #include "sherd/io/params_json.h"
+#include "sherd/io/read_mesh.h"
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sherd {
+
+LabelledFragment read_labelled_fragment(const std::filesystem::path& path) {
+  LoadedMesh in = read_mesh(path);
+  const auto facet = in.vertex_properties.find("gt_facet");
+  const auto fracture = in.vertex_properties.find("gt_fracture");
+  if (facet == in.vertex_properties.end() || fracture == in.vertex_properties.end())
+    throw InvalidInput(path, "not a labelled fragment: needs vertex properties gt_facet and gt_fracture");
+  const std::string stem = path.stem().string();
+  const auto first = stem.find('_'), last = stem.rfind('_');
+  LabelledFragment f{path.filename().string(),
+                     first != std::string::npos && last > first ? stem.substr(first + 1, last - first - 1) : "",
+                     std::move(in.mesh), {}, {}};
+  f.gt_facet.assign(facet->second.begin(), facet->second.end());
+  for (double x : fracture->second) f.gt_fracture.push_back(x != 0);
+  return f;
+}
+
+std::vector<LabelledFragment> read_labelled_fragments(const std::filesystem::path& path) {
+  std::vector<LabelledFragment> fragments;
+  if (!std::filesystem::is_directory(path)) {
+    fragments.push_back(read_labelled_fragment(path));
+    return fragments;
+  }
+  std::vector<std::filesystem::path> found;
+  for (const auto& entry : std::filesystem::directory_iterator(path))
+    if (entry.path().extension() == ".ply" && entry.path().string().find(".segmented.") == std::string::npos)
+      found.push_back(entry.path());
+  std::sort(found.begin(), found.end());
+  for (const auto& p : found) fragments.push_back(read_labelled_fragment(p));
+  return fragments;
+}
 
 double calibration_objective(std::span<const EvalScores> scores) {
   if (scores.empty()) return 0;
