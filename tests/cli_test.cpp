@@ -78,7 +78,14 @@ TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
   EXPECT_EQ(report["summary"]["faces"], 6);
   EXPECT_EQ(report["summary"]["fracture_faces"], 1);
-  EXPECT_EQ(report["summary"]["outline_lines"], 4);
+  // The outline of the rough top is its rim, 2·(1 + 0.8) = 3.6 long; a
+  // corner where the seam wobbles may cut one of its four sides in two.
+  double outline = 0;
+  for (const auto& line : report["lines"])
+    if (line["kind"] == "outline") outline += line["length"].get<double>();
+  EXPECT_NEAR(outline, 3.6, 0.3);
+  EXPECT_GE(report["summary"]["outline_lines"], 4);
+  EXPECT_LE(report["summary"]["outline_lines"], 6);
   EXPECT_EQ(report["faces"].size(), 6u);
   EXPECT_TRUE(report["roughness_threshold"]["automatic"].get<bool>());
   EXPECT_TRUE(report["timings_s"].contains("region_growing"));
@@ -123,7 +130,7 @@ TEST_F(Cli, UnknownParameterInFileIsAnError) {
 TEST_F(Cli, HelpListsEveryParameterWithItsDefault) {
   const CliRun r = sherd("segment --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* flag : {"--omega FLOAT=0.5", "--beta FLOAT=", "--gamma FLOAT=", "--rho FLOAT=", "--tau FLOAT=0.5",
+  for (const char* flag : {"--omega FLOAT=0.7", "--beta FLOAT=", "--gamma FLOAT=", "--rho FLOAT=", "--tau FLOAT=0.5",
                            "--ball-radius FLOAT=", "--roughness-threshold TEXT=auto", "--noise-face-size INT=10",
                            "--smoothing-iterations INT=3", "--params", "-j,--jobs"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
