@@ -57,7 +57,7 @@ Mesh box_surface(int na, int nb, int nc, std::mt19937_64& random) {
   }
   for (Vec3& p : mesh.positions) {
     const double rim = std::min({double(p.x()), na - double(p.x()), double(p.y()), nb - double(p.y())});
-    if (p.z() < nc || rim <= 0) continue;
+    if (p.z() < static_cast<float>(nc) || rim <= 0) continue;
     double h = 0.5 * (unit(random) - 0.5);
     for (const auto& w : waves) h += 0.4 * std::sin(w[0] * p.x() + w[1] * p.y() + w[2]);
     p.z() += float(h * std::min(1.0, rim / 3));

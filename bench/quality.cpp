@@ -32,10 +32,9 @@ std::vector<Config> configurations() {
     c.push_back({std::move(name), p});
   };
   with("sherd (defaults)", [](SegmentParams&) {});
-  with("paper only (our additions off)", [](SegmentParams& p) {
+  with("no thin faces, seams counted", [](SegmentParams& p) {
     p.thin.min_width = 0;
     p.face_types.seam_rings = 0;
-    p.face_types.face_restricted_roughness = false;
   });
   with("no smoothing", [](SegmentParams& p) { p.smoothing.iterations = 0; });
   with("no cylinder rule", [](SegmentParams& p) { p.merging.cylinder_rule = false; });
@@ -43,7 +42,7 @@ std::vector<Config> configurations() {
   with("Euclidean ball", [](SegmentParams& p) { p.roughness.connected_ball = false; });
   with("fixed varpi = 0.02", [](SegmentParams& p) { p.threshold.fixed = 0.02; });
   with("no thin-face dissolution", [](SegmentParams& p) { p.thin.min_width = 0; });
-  with("paper's roughness for faces", [](SegmentParams& p) { p.face_types.face_restricted_roughness = false; });
+  with("face-restricted roughness on", [](SegmentParams& p) { p.face_types.face_restricted_roughness = true; });
   with("seams counted (seam_rings=0)", [](SegmentParams& p) { p.face_types.seam_rings = 0; });
   return c;
 }
@@ -60,7 +59,7 @@ struct Row {
     ++n;
   }
   std::string markdown(const std::string& name) const {
-    const double k = n ? 1.0 / n : 0;
+    const double k = n ? 1.0 / static_cast<double>(n) : 0;
     return fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.0f}% | {:+.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |",
                        name, ba * k, iou * k, ri * k, ari * k, 100 * faces_within_1 * k, face_error * k, best_iou * k,
                        ep * k, er * k, ef * k, outline * k);
@@ -123,8 +122,8 @@ void sweep(FragmentSet& set, const std::vector<CalibrationAxis>& axes) {
       const auto scores = set.score(p);
       double ba = 0, ari = 0;
       for (const auto& s : scores) ba += s.fracture_balanced_accuracy, ari += s.adjusted_rand_index;
-      fmt::print(" {}→{:.3f} (BA {:.3f}, ARI {:.3f})", value, calibration_objective(scores), ba / scores.size(),
-                 ari / scores.size());
+      const auto n = static_cast<double>(scores.size());
+      fmt::print(" {}→{:.3f} (BA {:.3f}, ARI {:.3f})", value, calibration_objective(scores), ba / n, ari / n);
       std::fflush(stdout);
     }
   }

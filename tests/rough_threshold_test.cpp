@@ -55,7 +55,8 @@ TEST(RoughThreshold, UnimodalSmoothSampleIsClampedToMinimum) {
   // All around 1e-3 (below 2e-3): Otsu cuts the one mode in two, far below
   // minimum = 0.02; clamped to it, no point is rough.
   const auto e = log_normal(1e-3f, 1000, 3);
-  const RoughThresholdParams params{.minimum = 0.02};
+  RoughThresholdParams params;
+  params.minimum = 0.02;
   const RoughThreshold t = choose_rough_threshold(e, params);
   EXPECT_TRUE(t.automatic);
   EXPECT_LT(t.otsu, 2e-3);
