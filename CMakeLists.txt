@@ -36,19 +36,31 @@ target_include_directories(sherd_core PUBLIC
 target_link_libraries(sherd_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
                       $<BUILD_INTERFACE:sherd_warnings>)
 
-# Ground truth: the synthetic fragment generator (OpenVDB iso-surfacing) and
-# the evaluator. Kept out of the core library so that users of the segmenter
-# do not link OpenVDB.
-file(GLOB SHERD_GROUNDTRUTH_SOURCES CONFIGURE_DEPENDS src/synth/*.cpp src/eval/*.cpp)
-add_library(sherd_groundtruth STATIC ${SHERD_GROUNDTRUTH_SOURCES})
-target_link_libraries(sherd_groundtruth PUBLIC sherd::sherd PRIVATE OpenVDB::openvdb TBB::tbb fmt::fmt
+# Ground truth. The evaluator and calibration (no extra dependencies) are in
+# sherd_eval; the synthetic fragment generator, the only user of OpenVDB, is
+# in sherd_synth and its own executable, so that neither the library's users
+# nor the sherd command load OpenVDB (about 60 ms at every start).
+file(GLOB SHERD_EVAL_SOURCES CONFIGURE_DEPENDS src/eval/*.cpp)
+add_library(sherd_eval STATIC ${SHERD_EVAL_SOURCES})
+target_link_libraries(sherd_eval PUBLIC sherd::sherd PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+                      $<BUILD_INTERFACE:sherd_warnings>)
+file(GLOB SHERD_SYNTH_SOURCES CONFIGURE_DEPENDS src/synth/*.cpp)
+add_library(sherd_synth STATIC ${SHERD_SYNTH_SOURCES})
+target_link_libraries(sherd_synth PUBLIC sherd::sherd PRIVATE OpenVDB::openvdb TBB::tbb fmt::fmt
                       nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sherd_warnings>)
 
 # The command-line tool, build/sherd.
 file(GLOB SHERD_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(sherd_cli ${SHERD_CLI_SOURCES})
 set_target_properties(sherd_cli PROPERTIES OUTPUT_NAME sherd RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(sherd_cli PRIVATE sherd::sherd sherd_groundtruth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(sherd_cli PRIVATE sherd::sherd sherd_eval TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
+                      CLI11::CLI11 $<BUILD_INTERFACE:sherd_warnings>)
+
+# build/sherd-synth, run by `sherd synth`.
+add_executable(sherd_synth_cli apps/synth/main.cpp apps/synth/cmd_synth.cpp apps/huge_pages.cpp)
+set_target_properties(sherd_synth_cli PROPERTIES OUTPUT_NAME sherd-synth RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(sherd_synth_cli PRIVATE apps)
+target_link_libraries(sherd_synth_cli PRIVATE sherd::sherd sherd_synth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
                       CLI11::CLI11 $<BUILD_INTERFACE:sherd_warnings>)
 
 if(SHERD_BUILD_TESTS)
@@ -65,7 +77,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS sherd_core EXPORT sherdTargets)
-install(TARGETS sherd_cli)
+install(TARGETS sherd_cli sherd_synth_cli)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT sherdTargets NAMESPACE sherd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)
 configure_package_config_file(cmake/sherdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sherdConfig.cmake

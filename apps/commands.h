@@ -11,6 +11,8 @@ inline int exit_status = 0;
 
 void add_segment_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
+/// `sherd synth ...` runs `sherd-synth synth ...` from sherd's own folder.
+void add_synth_forwarding(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 

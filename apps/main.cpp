@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "sherd 0.1.0");
   sherd::cli::add_segment_command(app);
-  sherd::cli::add_synth_command(app);
+  sherd::cli::add_synth_forwarding(app);
   sherd::cli::add_eval_command(app);
   sherd::cli::add_calibrate_command(app);
   try {

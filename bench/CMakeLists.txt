@@ -6,5 +6,5 @@ set_target_properties(sherd_bench_fragment PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 
 # Quality benchmark on labelled synthetic fragments (see bench/README.md).
 add_executable(sherd_bench_quality quality.cpp)
-target_link_libraries(sherd_bench_quality PRIVATE sherd::sherd sherd_groundtruth fmt::fmt sherd_warnings)
+target_link_libraries(sherd_bench_quality PRIVATE sherd::sherd sherd_eval fmt::fmt sherd_warnings)
 set_target_properties(sherd_bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

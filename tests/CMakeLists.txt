@@ -12,8 +12,10 @@ function(sherd_test name)
     SHERD_REAL_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real")
   # Ground-truth tests (synthetic fragments, evaluation, calibration) also
   # need the generator library; the core tests do not link OpenVDB.
-  if(name MATCHES "^(synth|eval|calibrate|quality)_")
-    target_link_libraries(${name} PRIVATE sherd_groundtruth)
+  if(name MATCHES "^synth_")
+    target_link_libraries(${name} PRIVATE sherd_synth)
+  elseif(name MATCHES "^(eval|calibrate|quality)_")
+    target_link_libraries(${name} PRIVATE sherd_eval)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
