@@ -6,9 +6,17 @@
 
 #include <fmt/core.h>
 
+#include <malloc.h>
+
 #include <exception>
 
 int main(int argc, char** argv) {
+  // Freed memory stays in the process for the next stage instead of going
+  // back to the kernel: every fresh page costs a fault (~10 µs here), and
+  // the stages allocate and free their temporaries in turn (see also
+  // huge_pages.cpp). Measured on a 35k-vertex fragment: see bench/README.md.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{
       "sherd: segments a scanned fragment into faces, tells original surface from fracture\n"
       "surface, and extracts the edge feature lines between faces."};
