@@ -44,19 +44,26 @@ TEST(FaceTypes, RoughSeamOnlyIsOriginalWithSeamRings) {
             (std::vector<std::uint8_t>{1, 0}));
 }
 
-TEST(FaceTypes, FaceWithoutInteriorIsJudgedOnAllItsVertices) {
+TEST(FaceTypes, NarrowFaceIsJudgedOnItsInnermostRings) {
   // A = columns 0..2 (rings 2, 1, 0), B = columns 3..12. With seam_rings = 4
-  // A has no interior and is judged on all its vertices: rough columns 1, 2
-  // → 2/3 → fracture; rough column 2 only → 1/3 → original.
+  // A has no interior; its innermost ring is column 0 (ring 2). Rough along
+  // the seam, columns 1 and 2 (what smoothing across a crease does): column
+  // 0 is smooth → original, although 2/3 of A is rough. Rough column 0
+  // only → fracture.
   const auto g = test::grid(12, 4);
   const FaceLabels labels = g.labels([](int i, int) { return i <= 2 ? 0 : 1; });
-  std::vector<std::uint8_t> two(g.size()), one(g.size());
+  std::vector<std::uint8_t> seam_side(g.size()), inner(g.size());
   for (std::uint32_t v = 0; v < g.size(); ++v) {
-    two[v] = g.col(v) == 1 || g.col(v) == 2;
-    one[v] = g.col(v) == 2;
+    seam_side[v] = g.col(v) == 1 || g.col(v) == 2;
+    inner[v] = g.col(v) == 0;
   }
-  EXPECT_EQ(classify_faces(labels, g.neighbours, two, {.seam_rings = 4})[0], 1);
-  EXPECT_EQ(classify_faces(labels, g.neighbours, one, {.seam_rings = 4})[0], 0);
+  EXPECT_EQ(classify_faces(labels, g.neighbours, seam_side, {.seam_rings = 4})[0], 0);
+  EXPECT_EQ(classify_faces(labels, g.neighbours, inner, {.seam_rings = 4})[0], 1);
+  // A face with no ring beyond its seam is judged on all its vertices.
+  const FaceLabels sliver = g.labels([](int i, int) { return i == 0 ? 0 : 1; });
+  std::vector<std::uint8_t> all_rough(g.size(), 0);
+  for (std::uint32_t v = 0; v < g.size(); ++v) all_rough[v] = g.col(v) == 0;
+  EXPECT_EQ(classify_faces(sliver, g.neighbours, all_rough, {.seam_rings = 4})[0], 1);
 }
 
 TEST(FaceTypes, SeamDistanceCountsRingsFromTheSeam) {

@@ -5,8 +5,8 @@
 // the vertices at least `seam_rings` rings away from any other face. Along
 // a seam the ball of e_{k,r} reaches over a crease into the neighbouring
 // face, so a crease reads as rough there; counting seams made narrow
-// original faces flip to fracture. A face with no interior (all seam) is
-// judged on all its vertices.
+// original faces flip to fracture. A face narrower than that is judged on
+// its innermost rings.
 #pragma once
 
 #include "sherd/faces.h"
