@@ -120,10 +120,14 @@ void sweep(FragmentSet& set, const std::vector<CalibrationAxis>& axes) {
       SegmentParams p;
       set_param(p, axis.name, value);
       const auto scores = set.score(p);
-      double ba = 0, ari = 0;
-      for (const auto& s : scores) ba += s.fracture_balanced_accuracy, ari += s.adjusted_rand_index;
+      double ba = 0, ari = 0, within = 0;
+      for (const auto& s : scores) {
+        ba += s.fracture_balanced_accuracy, ari += s.adjusted_rand_index;
+        within += std::abs(double(s.faces_found) - double(s.faces_true)) <= 1;
+      }
       const auto n = static_cast<double>(scores.size());
-      fmt::print(" {}→{:.3f} (BA {:.3f}, ARI {:.3f})", value, calibration_objective(scores), ba / n, ari / n);
+      fmt::print(" {}→{:.3f} (BA {:.3f}, ARI {:.3f}, ±1 {:.0f}%)", value, calibration_objective(scores), ba / n,
+                 ari / n, 100 * within / n);
       std::fflush(stdout);
     }
   }
