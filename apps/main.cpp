@@ -2,13 +2,7 @@
 // faces, with their edge feature lines (Xun et al. 2015, extended).
 #include "commands.h"
 
-#include "sherd/errors.h"
-
-#include <fmt/core.h>
-
 #include <malloc.h>
-
-#include <exception>
 
 int main(int argc, char** argv) {
   // Freed memory stays in the process for the next stage instead of going
@@ -26,16 +20,5 @@ int main(int argc, char** argv) {
   sherd::cli::add_synth_forwarding(app);
   sherd::cli::add_eval_command(app);
   sherd::cli::add_calibrate_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const sherd::Error& e) {
-    fmt::print(stderr, "sherd: {}\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "sherd: internal error: {}\n", e.what());
-    return 2;
-  }
-  return sherd::cli::exit_status;
+  return sherd::cli::run(app, argc, argv);
 }

@@ -5,21 +5,9 @@
 // needs to segment a 35k-vertex fragment.
 #include "commands.h"
 
-#include "sherd/errors.h"
-
-#include <fmt/core.h>
-
 int main(int argc, char** argv) {
   CLI::App app{"sherd synth: labelled synthetic fragments for evaluation and calibration.", "sherd"};
   app.require_subcommand(1);
   sherd::cli::add_synth_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const sherd::Error& e) {
-    fmt::print(stderr, "sherd: {}\n", e.what());
-    return 1;
-  }
-  return sherd::cli::exit_status;
+  return sherd::cli::run(app, argc, argv);
 }
