@@ -43,6 +43,13 @@ class FaceForest {
   /// something.
   [[nodiscard]] bool has_direction(std::uint32_t root) const { return normal_sum_[root].norm() >= 0.5f * size_[root]; }
   [[nodiscard]] bool fracture(std::uint32_t root) const { return fracture_[root] != 0; }
+  [[nodiscard]] float size(std::uint32_t root) const { return size_[root]; }
+  /// Unites `small` into `large`, the merged face taking large's type.
+  void absorb(std::uint32_t large, std::uint32_t small) {
+    const bool type = fracture_[large];
+    unite(large, small);
+    fracture_[find(large)] = type;
+  }
 
  private:
   std::vector<std::uint32_t> parent_;
@@ -131,6 +138,7 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
   std::vector<float> sizes(labels.count, 0.0f);
   for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
     if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) sums[f] += vertex_normals[v], sizes[f] += 1;
+  const double total_vertices = std::accumulate(sizes.begin(), sizes.end(), 0.0);
   FaceForest forest(std::move(sums), std::move(sizes), fracture);
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
@@ -171,6 +179,27 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
                static_cast<double>(s.smooth) > params.rho * static_cast<double>(s.vertices);
       });
       result.cylinder_merges += m;
+      if (m) continue;
+    }
+    if (params.splinter_share > 0) {
+      // Per root: the neighbour it shares the longest seam with.
+      std::vector<std::uint32_t> best_seam(labels.count, 0), best(labels.count, 0);
+      for (const Seam& s : seams)
+        for (auto [f, g] : {std::pair{s.a, s.b}, std::pair{s.b, s.a}})
+          if (s.vertices > best_seam[f]) best_seam[f] = s.vertices, best[f] = g;
+      const float limit = static_cast<float>(params.splinter_share * static_cast<double>(total_vertices));
+      std::vector<std::pair<float, std::uint32_t>> splinters;  // smallest first
+      for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f)
+        if (forest.find(f) == f && best_seam[f] > 0 && forest.size(f) < limit) splinters.emplace_back(forest.size(f), f);
+      std::sort(splinters.begin(), splinters.end());
+      std::size_t m = 0;
+      for (const auto& [size, f] : splinters) {
+        const std::uint32_t rf = forest.find(f), g = forest.find(best[f]);
+        if (rf == g || forest.size(rf) >= limit) continue;
+        forest.absorb(g, rf);
+        ++m;
+      }
+      result.splinter_merges += m;
       if (m) continue;
     }
     break;

@@ -170,3 +170,26 @@ TEST(Merging, BestPairFirstAndRecheckedAfterAMerge) {
 
 }  // namespace
 }  // namespace sherd
+
+namespace sherd {
+namespace {
+
+TEST(Merging, SplinterJoinsItsLongestSeamNeighbourAndTakesItsType) {
+  // Flat 21×11 grid (231 vertices). A = everything but a 3×3 block, original;
+  // C = the block (9 vertices), fracture, rough. No rule a–c applies (types
+  // differ, C's only neighbour is original). splinter_share 0.05 → limit
+  // 11.55 vertices: C joins A and is original. splinter_share 0 keeps it.
+  const auto g = test::grid(20, 10);
+  const FaceLabels labels = g.labels([](int i, int j) { return i >= 9 && i <= 11 && j >= 4 && j <= 6 ? 1 : 0; });
+  const auto rough = by_column(g, [](int) { return true; });
+  const MergeResult joined = merge(g, labels, {0, 1}, rough, {.splinter_share = 0.05});
+  EXPECT_EQ(joined.labels.count, 1);
+  EXPECT_EQ(joined.fracture, (std::vector<std::uint8_t>{0}));
+  EXPECT_EQ(joined.splinter_merges, 1u);
+  EXPECT_EQ(merge(g, labels, {0, 1}, rough, {.splinter_share = 0}).labels.count, 2);
+  // A limit below C's size (0.03 → 6.9 vertices) keeps it too.
+  EXPECT_EQ(merge(g, labels, {0, 1}, rough, {.splinter_share = 0.03}).labels.count, 2);
+}
+
+}  // namespace
+}  // namespace sherd

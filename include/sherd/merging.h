@@ -26,6 +26,11 @@ struct MergingParams {
   /// ρ, share of non-rough seam points above which rule c merges (no value
   /// in the paper). Default chosen by the quality sweep (bench/README.md).
   double rho = 0.3;
+  /// Beyond the paper: after rules a–c, a face smaller than this share of
+  /// the mesh's vertices joins the neighbour it shares the longest seam
+  /// with, taking its type (0 = off). Default chosen by the quality sweep
+  /// (bench/README.md).
+  double splinter_share = 0.005;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off
   bool cylinder_rule = true;    ///< rule c on/off
@@ -34,7 +39,7 @@ struct MergingParams {
 struct MergeResult {
   FaceLabels labels;                   ///< compacted
   std::vector<std::uint8_t> fracture;  ///< per merged face
-  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0;
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
 };
 
 /// Merges `labels` (with `fracture` per face) by rules a–c.

@@ -31,6 +31,8 @@ void for_each_param(Params& p, Visit&& visit) {
         "judge faces on roughness whose ball stays inside the face");
   visit("gamma", p.merging.gamma, "merge adjacent same-type faces whose normals differ less, degrees");
   visit("rho", p.merging.rho, "cylinder rule: smooth share of a seam above which original faces merge");
+  visit("splinter_share", p.merging.splinter_share,
+        "faces smaller than this share of the vertices join their longest-seam neighbour (0: off)");
   visit("merge_similar", p.merging.similar_normals, "merging rule a (similar normals) on/off");
   visit("merge_enclosed", p.merging.enclosed_fracture, "merging rule b (enclosed fracture face) on/off");
   visit("cylinder_rule", p.merging.cylinder_rule, "merging rule c (cylinder rule) on/off");
