@@ -21,6 +21,10 @@ void add_synth_forwarding(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 
+/// Faults `bytes` of heap in on huge pages and frees them for later
+/// allocations to reuse (apps/huge_pages.cpp).
+void prefault_heap(std::size_t bytes);
+
 /// Parses and runs `app`; a sherd::Error becomes one line on stderr and
 /// exit 1, anything else an internal error and exit 2.
 inline int run(CLI::App& app, int argc, char** argv) {

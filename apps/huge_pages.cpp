@@ -9,6 +9,7 @@
 // allocation to its users.
 #include <sys/mman.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -30,6 +31,24 @@ void* allocate(std::size_t bytes) {
 }
 
 }  // namespace
+
+namespace sherd::cli {
+
+void prefault_heap(std::size_t bytes) {
+  // Needs malloc to serve this from the heap and keep it after free (see
+  // the mallopt calls in main). Faulting 2 MiB pages in once here is far
+  // cheaper than faulting the same memory later 4 KiB at a time.
+  auto* block = static_cast<char*>(std::malloc(bytes + huge_page));
+  if (!block) return;
+  auto* aligned = reinterpret_cast<char*>((reinterpret_cast<std::uintptr_t>(block) + huge_page - 1) & ~(huge_page - 1));
+  ::madvise(aligned, bytes, MADV_HUGEPAGE);
+  // Volatile stores: a memset of memory that is freed unread may be elided.
+  volatile char* touch = block;
+  for (std::size_t i = 0; i < bytes + huge_page; i += 4096) touch[i] = 0;
+  std::free(block);
+}
+
+}  // namespace sherd::cli
 
 void* operator new(std::size_t bytes) { return allocate(bytes); }
 void* operator new[](std::size_t bytes) { return allocate(bytes); }

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Speed and memory of `sherd segment` from reading to written outputs, one
 # process per mesh, on fragment-like meshes of 35k, 250k, 1M and 4M vertices
-# in random vertex order. Prints the markdown table of bench/README.md.
+# in random vertex order. Each size runs once to warm up, then three times;
+# the row is the run with the median wall time. Prints the markdown table of
+# bench/README.md.
 #   bash bench/run_speed.sh [BUILD_DIR] [SIZES...]
 set -euo pipefail
 build=${1:-build}
@@ -16,9 +18,13 @@ echo "| vertices | read | vertex order | adjacency | smoothing | normals | seeds
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in "${sizes[@]}"; do
   "$build/sherd_bench_fragment" "$n" "$work/frag$n.ply" >/dev/null
-  /usr/bin/time -f '%e %M' -o "$work/time" "$build/sherd" segment -q "$work/frag$n.ply" -o "$work/out" >/dev/null
-  read -r wall rss_kb <"$work/time"
-  python3 - "$work/out/frag$n.json" "$wall" "$rss_kb" <<'PY'
+  "$build/sherd" segment -q "$work/frag$n.ply" -o "$work/out" >/dev/null
+  for run in 1 2 3; do
+    /usr/bin/time -f '%e %M' -o "$work/time$run" "$build/sherd" segment -q "$work/frag$n.ply" -o "$work/out$run" >/dev/null
+  done
+  median=$(for run in 1 2 3; do echo "$(cut -d' ' -f1 "$work/time$run") $run"; done | sort -n | sed -n 2p | cut -d' ' -f2)
+  read -r wall rss_kb <"$work/time$median"
+  python3 - "$work/out$median/frag$n.json" "$wall" "$rss_kb" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1])); t = r["timings_s"]; n = r["mesh"]["vertices"]
 wall, rss = float(sys.argv[2]), int(sys.argv[3]) * 1024
