@@ -136,6 +136,29 @@ TEST_F(Cli, HelpListsEveryParameterWithItsDefault) {
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
+TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
+  // SPEC: one plane, a single triangle, two loose pieces and a non-manifold
+  // fan are valid: each gets its three files, exit 0, and a warning.
+  write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write("fan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 0\nf 1 2 3\nf 1 2 4\nf 1 2 5\n");
+  write("pieces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nv 6 5 5\nv 5 6 5\nf 1 2 3\nf 4 5 6\n");
+  auto plane = test::box(1.0, 1.0, 1.0, 0.1).mesh();
+  plane.triangles.resize(2 * 10 * 10);  // the −z side only
+  write_ply(dir_ / "in" / "plane.ply", plane, {});
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 12u);
+  for (const char* name : {"tri", "fan", "pieces", "plane"}) {
+    const auto report = nlohmann::json::parse(slurp(dir_ / "out" / (std::string(name) + ".json")));
+    EXPECT_FALSE(report["warnings"].empty()) << name;
+    EXPECT_EQ(report["summary"]["fracture_faces"], 0) << name;
+  }
+  // The plane's unused box vertices are reported and labelled -1.
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "plane.json"));
+  EXPECT_GT(report["cleaning"]["unreferenced_vertices"].get<int>(), 0);
+  EXPECT_EQ(report["summary"]["faces"], 1);
+}
+
 /// One bad input: the run fails, stderr is one line naming the file and
 /// containing `problem`, and nothing is left in the output folder.
 void expect_rejected(Cli& cli, const CliRun& r, const std::string& file, const std::string& problem) {
