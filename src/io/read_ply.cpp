@@ -393,7 +393,8 @@ void BinaryReader::vertices(const Element& vertex, const std::vector<VertexRole>
       axis_offset == std::array<std::size_t, 3>{0, 4, 8}) {
     // Exactly `float x, y, z` in the host's byte order: the records are the array.
     static_assert(sizeof(Vec3) == 3 * sizeof(float));
-    std::memcpy(static_cast<void*>(mesh.positions.data()), p_, n * sizeof(Vec3));
+    // n may be 0 (the data pointer then null, which memcpy must not see).
+    if (n) std::memcpy(static_cast<void*>(mesh.positions.data()), p_, n * sizeof(Vec3));
     p_ += n * record_size;
     return;
   }
