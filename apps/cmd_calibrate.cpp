@@ -35,13 +35,12 @@ void run(const CalibrateOptions& o) {
   const auto axes = default_calibration_axes();
   fmt::print(stderr, "calibrating on {} fragments...\n", set.fragments().size());
   const CalibrationResult result = calibrate(set, start, axes, o.rounds);
-  const double before = calibration_objective(set.score(start));
   nlohmann::json json = params_to_json(result.params);
   const std::string text = json.dump(1);
   write_file_atomically(o.output, [&](std::ostream& out) { out << text << '\n'; });
   fmt::print("objective (fracture balanced accuracy + ARI, mean): {:.4f} with the start parameters, {:.4f} "
              "calibrated\n",
-             before, result.objective);
+             result.start_objective, result.objective);
   for (const auto& axis : axes) {
     nlohmann::json value = json[axis.name];
     fmt::print("  {} = {}\n", axis.name, value.dump());

@@ -3,13 +3,8 @@
 #include <algorithm>
 
 namespace sherd {
-namespace {
 
-/// Per vertex: whether it counts for its face's type. A face's interior is
-/// its vertices at least seam_rings from another face; a face narrower
-/// than that counts its innermost rings (the largest seam distance it
-/// reaches), which smoothing across its creases bends least.
-std::vector<std::uint8_t> interior_vertices(const FaceLabels& labels, const Csr& neighbours, int seam_rings) {
+std::vector<std::uint8_t> face_interior(const FaceLabels& labels, const Csr& neighbours, int seam_rings) {
   const auto distance = seam_distance(labels, neighbours, seam_rings);
   std::vector<std::uint8_t> depth(labels.count, 0);
   for (std::size_t v = 0; v < distance.size(); ++v)
@@ -20,17 +15,14 @@ std::vector<std::uint8_t> interior_vertices(const FaceLabels& labels, const Csr&
   return interior;
 }
 
-}  // namespace
-
 std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold) {
   std::vector<std::uint8_t> rough(roughness.size());
   for (std::size_t v = 0; v < roughness.size(); ++v) rough[v] = roughness[v] > threshold;
   return rough;
 }
 
-FaceRoughness face_roughness(const FaceLabels& labels, const Csr& neighbours, std::span<const float> roughness,
-                             const FaceTypeParams& params) {
-  const auto interior = interior_vertices(labels, neighbours, params.seam_rings);
+FaceRoughness face_roughness(const FaceLabels& labels, std::span<const std::uint8_t> interior,
+                             std::span<const float> roughness) {
   const Csr members = face_vertices(labels);
   FaceRoughness result{std::vector<float>(labels.count), std::vector<float>(labels.count)};
   std::vector<float> sample;
@@ -45,9 +37,8 @@ FaceRoughness face_roughness(const FaceLabels& labels, const Csr& neighbours, st
   return result;
 }
 
-std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
-                                         std::span<const std::uint8_t> rough, const FaceTypeParams& params) {
-  const auto interior = interior_vertices(labels, neighbours, params.seam_rings);
+std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, std::span<const std::uint8_t> interior,
+                                         std::span<const std::uint8_t> rough, double tau) {
   std::vector<std::size_t> counted(labels.count, 0), rough_counted(labels.count, 0);
   for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v) {
     const std::int32_t f = labels.face_of_vertex[v];
@@ -57,8 +48,13 @@ std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& ne
   }
   std::vector<std::uint8_t> fracture(labels.count);
   for (std::int32_t f = 0; f < labels.count; ++f)
-    fracture[f] = counted[f] && static_cast<double>(rough_counted[f]) > params.tau * static_cast<double>(counted[f]);
+    fracture[f] = counted[f] && static_cast<double>(rough_counted[f]) > tau * static_cast<double>(counted[f]);
   return fracture;
+}
+
+std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
+                                         std::span<const std::uint8_t> rough, const FaceTypeParams& params) {
+  return classify_faces(labels, face_interior(labels, neighbours, params.seam_rings), rough, params.tau);
 }
 
 }  // namespace sherd

@@ -141,14 +141,17 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
     });
   const std::span<const float> judged = params.face_types.face_restricted_roughness ? std::span<const float>(restricted)
                                                                                    : std::span<const float>(p.roughness);
+  const auto interior = face_interior(grown, p.neighbours, params.face_types.seam_rings);
   r.threshold = timed(t, "threshold", [&] {
-    const FaceRoughness faces = face_roughness(grown, p.neighbours, judged, params.face_types);
+    const FaceRoughness faces = face_roughness(grown, interior, judged);
     return choose_rough_threshold(faces.median, params.threshold, faces.vertices);
   });
   r.roughness = p.roughness;
   r.rough = rough_points(p.roughness, r.threshold.value);
   const auto types = timed(t, "face_types", [&] {
-    return classify_faces(grown, p.neighbours, rough_points(judged, r.threshold.value), params.face_types);
+    const bool same = judged.data() == p.roughness.data();
+    return classify_faces(grown, interior, same ? r.rough : rough_points(judged, r.threshold.value),
+                          params.face_types.tau);
   });
   r.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
@@ -159,6 +162,7 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   r.similar_merges = merged.similar_merges;
   r.enclosed_merges = merged.enclosed_merges;
   r.cylinder_merges = merged.cylinder_merges;
+  r.splinter_merges = merged.splinter_merges;
   timed(t, "edges", [&] {
     r.edge = edge_points(r.labels, p.neighbours);
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);

@@ -77,6 +77,7 @@ struct CalibrationStep {
 struct CalibrationResult {
   SegmentParams params;
   double objective = 0;
+  double start_objective = 0;  ///< of the start parameters
   std::vector<CalibrationStep> tried;  ///< every evaluation, in order
 };
 

@@ -32,6 +32,13 @@ struct FaceTypeParams {
 /// 1 where e_{k,r} > ϖ.
 [[nodiscard]] std::vector<std::uint8_t> rough_points(std::span<const float> roughness, double threshold);
 
+/// Per vertex: 1 when it counts for its face's type. A face's interior is
+/// its vertices at least `seam_rings` from another face; a face narrower
+/// than that counts its innermost rings (the largest seam distance it
+/// reaches), which smoothing across its creases bends least.
+[[nodiscard]] std::vector<std::uint8_t> face_interior(const FaceLabels& labels, const Csr& neighbours,
+                                                      int seam_rings);
+
 /// Median roughness of every face over its interior (as classify_faces
 /// counts it), and its vertex count: the sample choose_rough_threshold
 /// splits. With τ = 0.5 a face is fracture exactly when this median
@@ -40,10 +47,15 @@ struct FaceRoughness {
   std::vector<float> median;
   std::vector<float> vertices;
 };
-[[nodiscard]] FaceRoughness face_roughness(const FaceLabels& labels, const Csr& neighbours,
-                                           std::span<const float> roughness, const FaceTypeParams& params = {});
+[[nodiscard]] FaceRoughness face_roughness(const FaceLabels& labels, std::span<const std::uint8_t> interior,
+                                           std::span<const float> roughness);
 
-/// 1 for every fracture face.
+/// 1 for every fracture face: more than τ of its interior is rough.
+[[nodiscard]] std::vector<std::uint8_t> classify_faces(const FaceLabels& labels,
+                                                       std::span<const std::uint8_t> interior,
+                                                       std::span<const std::uint8_t> rough, double tau);
+
+/// classify_faces with the interior computed from `params.seam_rings`.
 [[nodiscard]] std::vector<std::uint8_t> classify_faces(const FaceLabels& labels, const Csr& neighbours,
                                                        std::span<const std::uint8_t> rough,
                                                        const FaceTypeParams& params = {});

@@ -8,7 +8,9 @@
 //     with a neighbour in B, plus those of B with a neighbour in A) is
 //     smooth — its share of non-rough points exceeds ρ — are one curved
 //     surface. A natural break never forms a cylinder, so only original
-//     faces merge this way.
+//     faces merge this way;
+//  d. beyond the paper: a splinter (a face under `splinter_share` of the
+//     vertices) joins the neighbour it shares the longest seam with.
 // Candidates are taken best first (smallest normal angle, then ids), so the
 // result is deterministic.
 #pragma once

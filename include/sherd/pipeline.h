@@ -75,7 +75,7 @@ struct SegmentResult {
   std::size_t noise_faces_merged = 0;
   std::size_t thin_faces_dissolved = 0;
   std::int32_t faces_before_merging = 0;
-  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0;
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
   std::vector<std::string> warnings;
   StageTimings timings;
 };

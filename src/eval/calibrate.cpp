@@ -109,7 +109,8 @@ void set_param(SegmentParams& params, const std::string& name, double value) {
 
 CalibrationResult calibrate(FragmentSet& set, const SegmentParams& start, std::span<const CalibrationAxis> axes,
                             int rounds, const std::function<void(const CalibrationStep&)>& progress) {
-  CalibrationResult best{start, calibration_objective(set.score(start)), {}};
+  const double start_objective = calibration_objective(set.score(start));
+  CalibrationResult best{start, start_objective, start_objective, {}};
   for (int round = 0; round < rounds; ++round) {
     bool improved = false;
     for (const CalibrationAxis& axis : axes) {

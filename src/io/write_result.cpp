@@ -79,7 +79,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"faces_before_merging", r.faces_before_merging},
                        {"similar_merges", r.similar_merges},
                        {"enclosed_merges", r.enclosed_merges},
-                       {"cylinder_merges", r.cylinder_merges}};
+                       {"cylinder_merges", r.cylinder_merges},
+                       {"splinter_merges", r.splinter_merges}};
   json faces = json::array();
   for (const auto& f : r.faces)
     faces.push_back({{"id", f.id},
