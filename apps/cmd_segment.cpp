@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -32,7 +33,7 @@ struct SegmentOptions {
   std::vector<std::string> inputs;
   std::string outdir;
   std::string params_file;
-  std::string threshold = "auto";
+  std::map<std::string, std::string> thresholds;  ///< flag values: a number or "auto"
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool quiet = false;
   SegmentParams flags;          ///< values of the per-parameter flags
@@ -125,13 +126,21 @@ void run(SegmentOptions& o) {
         if (std::string_view(name) == flag) field = value;
     });
   });
-  if (o.threshold != "auto") {
-    try {
-      params.threshold.fixed = std::stod(o.threshold);
-    } catch (const std::exception&) {
-      throw InvalidParams("--roughness-threshold must be a number or auto, not " + o.threshold);
+  for_each_threshold(params, [&](const char* name, RoughThresholdParams& t, const char*) {
+    if (o.command->count(flag_name(name)) == 0) return;
+    const std::string& text = o.thresholds.at(name);
+    if (text == "auto") {
+      t.fixed.reset();
+      return;
     }
-  }
+    try {
+      std::size_t used = 0;
+      t.fixed = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      throw InvalidParams(fmt::format("{} must be a number or auto, not {}", flag_name(name), text));
+    }
+  });
   validate(params);
   const auto files = expand_inputs(o.inputs);
   std::error_code ec;
@@ -188,9 +197,10 @@ void add_segment_command(CLI::App& app) {
                   "JSON file of parameters (from sherd calibrate or a previous NAME.json); flags given override it")
       ->check(CLI::ExistingFile);
   cmd->add_flag("-q,--quiet", options->quiet, "no progress display on stderr");
-  cmd->add_option("--roughness-threshold", options->threshold,
-                  "roughness threshold (varpi) for a rough point: a number, or auto (Otsu on log e_kr)")
-      ->capture_default_str();
+  for_each_threshold(options->flags, [&](const char* name, const RoughThresholdParams&, const char* help) {
+    options->thresholds[name] = "auto";
+    cmd->add_option(flag_name(name), options->thresholds[name], help)->capture_default_str();
+  });
   for_each_param(options->flags, [&](const char* name, auto& field, const char* help) {
     CLI::Option* opt = cmd->add_option(flag_name(name), field, help)->capture_default_str();
     if constexpr (std::is_same_v<std::decay_t<decltype(field)>, bool>) opt->type_name("BOOL");

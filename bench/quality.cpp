@@ -41,9 +41,13 @@ std::vector<Config> configurations() {
   with("no splinter merging", [](SegmentParams& p) { p.merging.splinter_share = 0; });
   with("no noise-face merging (K=1)", [](SegmentParams& p) { p.noise.min_vertices = 1; });
   with("Euclidean ball", [](SegmentParams& p) { p.roughness.connected_ball = false; });
-  with("fixed varpi = 0.02", [](SegmentParams& p) { p.threshold.fixed = 0.02; });
+  with("fixed varpi = 0.02, by e_kr", [](SegmentParams& p) {
+    p.roughness.fit_residual = false;
+    p.threshold.fixed = 0.02;
+  });
+  with("fixed varpi_fit = 0.001", [](SegmentParams& p) { p.fit_threshold.fixed = 0.001; });
   with("no thin-face dissolution", [](SegmentParams& p) { p.thin.min_width = 0; });
-  with("face-restricted roughness on", [](SegmentParams& p) { p.face_types.face_restricted_roughness = true; });
+  with("faces judged by e_kr (paper), not fit residual", [](SegmentParams& p) { p.roughness.fit_residual = false; });
   with("seams counted (seam_rings=0)", [](SegmentParams& p) { p.face_types.seam_rings = 0; });
   return c;
 }
@@ -99,6 +103,9 @@ std::vector<CalibrationAxis> sweep_axes() {
   axes.push_back({"roughness_threshold_min", {0.001, 0.0015, 0.002, 0.003, 0.005, 0.01, 0.02}});
   axes.push_back({"roughness_threshold_max", {0.005, 0.01, 0.02, 0.05, 0.2}});
   axes.push_back({"roughness_floor", {1e-4, 3e-4, 1e-3}});
+  axes.push_back({"fit_threshold_min", {1e-4, 2e-4, 3e-4, 4e-4, 6e-4}});
+  axes.push_back({"fit_threshold_max", {0.002, 0.005, 0.01, 0.03}});
+  axes.push_back({"fit_floor", {3e-6, 1e-5, 3e-5, 1e-4}});
   return axes;
 }
 

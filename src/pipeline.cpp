@@ -36,6 +36,7 @@ auto timed(StageTimings& timings, const char* name, Stage&& stage) {
 void restore_input_order(SegmentResult& r, const VertexOrder& order) {
   r.labels.face_of_vertex = to_input_order(r.labels.face_of_vertex, order.input_vertex);
   r.roughness = to_input_order(r.roughness, order.input_vertex);
+  if (!r.fit_residual.empty()) r.fit_residual = to_input_order(r.fit_residual, order.input_vertex);
   r.rough = to_input_order(r.rough, order.input_vertex);
   r.edge = to_input_order(r.edge, order.input_vertex);
   r.triangle_face = to_input_order(r.triangle_face, order.input_triangle);
@@ -84,9 +85,14 @@ void validate(const SegmentParams& p) {
   require(p.noise.min_vertices >= 1, "the noise face size K must be at least 1");
   require(p.roughness.ball_radius > 0 && p.roughness.ball_radius <= 100,
           "the ball radius must be in (0, 100] mean edge lengths");
-  require(!p.threshold.fixed || *p.threshold.fixed > 0, "the roughness threshold must be positive");
-  require(p.threshold.log_floor > 0 && p.threshold.minimum > 0 && p.threshold.maximum >= p.threshold.minimum,
-          "automatic threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
+  const auto require_threshold = [](const RoughThresholdParams& t, const char* positive, const char* bounds) {
+    require(!t.fixed || *t.fixed > 0, positive);
+    require(t.log_floor > 0 && t.minimum > 0 && t.maximum >= t.minimum, bounds);
+  };
+  require_threshold(p.threshold, "the roughness threshold must be positive",
+                    "automatic threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
+  require_threshold(p.fit_threshold, "the fit threshold must be positive",
+                    "automatic fit threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
   require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
@@ -114,7 +120,8 @@ PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const R
   p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
   timed(t, "roughness", [&] {
     p.bending = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge);
-    p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness);
+    p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness, p.normals,
+                                      roughness.fit_residual ? &p.fit_residual : nullptr);
   });
   return p;
 }
@@ -123,34 +130,32 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   validate(params);
   if (params.smoothing.iterations != p.smoothing.iterations ||
       params.roughness.ball_radius != p.roughness_params.ball_radius ||
-      params.roughness.connected_ball != p.roughness_params.connected_ball)
-    throw InvalidParams("segment: smoothing and ball radius differ from those the mesh was prepared with");
+      params.roughness.connected_ball != p.roughness_params.connected_ball ||
+      params.roughness.fit_residual != p.roughness_params.fit_residual)
+    throw InvalidParams("segment: smoothing and roughness differ from those the mesh was prepared with");
   SegmentResult r;
   auto& t = r.timings;
   FaceLabels grown = timed(t, "region_growing", [&] { return grow_regions(p.normals, p.neighbours, p.seeds, params.growing); });
   r.grown_faces = grown.count;
   r.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
   r.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
-  // The faces are judged on roughness inside each face; the seams (cylinder
-  // rule) and the output keep the paper's e_{k,r}, which sees creases.
-  std::vector<float> restricted;
-  if (params.face_types.face_restricted_roughness)
-    restricted = timed(t, "face_roughness", [&] {
-      const auto energy = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge, grown.face_of_vertex);
-      return integrate_over_ball(p.smoothed, energy, p.neighbours, p.mean_edge, params.roughness, grown.face_of_vertex);
-    });
-  const std::span<const float> judged = params.face_types.face_restricted_roughness ? std::span<const float>(restricted)
-                                                                                   : std::span<const float>(p.roughness);
+  // ϖ always comes from e_{k,r}: the cylinder rule needs rough points that
+  // see creases. The faces are judged by the fit residual when there is one.
   const auto interior = face_interior(grown, p.neighbours, params.face_types.seam_rings);
+  const auto threshold_of = [&](std::span<const float> roughness, const RoughThresholdParams& bounds) {
+    const FaceRoughness faces = face_roughness(grown, interior, roughness);
+    return choose_rough_threshold(faces.median, bounds, faces.vertices);
+  };
   r.threshold = timed(t, "threshold", [&] {
-    const FaceRoughness faces = face_roughness(grown, interior, judged);
-    return choose_rough_threshold(faces.median, params.threshold, faces.vertices);
+    if (params.roughness.fit_residual) r.fit_threshold = threshold_of(p.fit_residual, params.fit_threshold);
+    return threshold_of(p.roughness, params.threshold);
   });
   r.roughness = p.roughness;
+  r.fit_residual = p.fit_residual;
   r.rough = rough_points(p.roughness, r.threshold.value);
   const auto types = timed(t, "face_types", [&] {
-    const bool same = judged.data() == p.roughness.data();
-    return classify_faces(grown, interior, same ? r.rough : rough_points(judged, r.threshold.value),
+    return classify_faces(grown, interior,
+                          r.fit_threshold ? rough_points(p.fit_residual, r.fit_threshold->value) : r.rough,
                           params.face_types.tau);
   });
   r.faces_before_merging = grown.count;

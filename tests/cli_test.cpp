@@ -71,7 +71,8 @@ TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
   const std::string ply = slurp(dir_ / "out" / "frag.segmented.ply");
   for (const char* line : {"format binary_little_endian 1.0", "property float x", "property int segment",
                            "property uchar fracture", "property uchar edge", "property float roughness",
-                           "property uchar red", "property uchar green", "property uchar blue"})
+                           "property uchar red", "property uchar green", "property uchar blue",
+                           "property float fit_residual"})
     EXPECT_NE(ply.find(line), std::string::npos) << line;
   const std::string obj = slurp(dir_ / "out" / "frag.edges.obj");
   EXPECT_NE(obj.find("\nl "), std::string::npos);
@@ -88,6 +89,7 @@ TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
   EXPECT_LE(report["summary"]["outline_lines"], 6);
   EXPECT_EQ(report["faces"].size(), 6u);
   EXPECT_TRUE(report["roughness_threshold"]["automatic"].get<bool>());
+  EXPECT_TRUE(report["fit_threshold"]["automatic"].get<bool>());
   EXPECT_TRUE(report["timings_s"].contains("region_growing"));
   EXPECT_EQ(files_in(dir_ / "out"), 3u);
 }
@@ -115,6 +117,24 @@ TEST_F(Cli, SavedParametersAreReadAndFlagsOverrideThem) {
   EXPECT_EQ(report["parameters"]["gamma"], 25.0);
   EXPECT_EQ(report["roughness_threshold"]["value"], 0.05);
   EXPECT_FALSE(report["roughness_threshold"]["automatic"].get<bool>());
+}
+
+TEST_F(Cli, FitThresholdFlagIsANumberOrAuto) {
+  const fs::path in = write_box("frag.ply");
+  write("params.json", R"({"fit_threshold": 0.002})");
+  const std::string params = " --params " + (dir_ / "in" / "params.json").string();
+  CliRun r = sherd("segment " + in.string() + params + " --fit-threshold 0.004 -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
+  EXPECT_EQ(report["fit_threshold"]["value"], 0.004);
+  EXPECT_EQ(report["parameters"]["fit_threshold"], 0.004);
+  r = sherd("segment " + in.string() + params + " --fit-threshold auto -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
+  EXPECT_TRUE(report["fit_threshold"]["automatic"].get<bool>());
+  r = sherd("segment " + in.string() + " --fit-threshold 0.004x -o " + (dir_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("--fit-threshold must be a number or auto"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, UnknownParameterInFileIsAnError) {

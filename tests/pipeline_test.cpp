@@ -77,6 +77,38 @@ TEST(Pipeline, TubeSplitsWithoutCylinderRule) {
   EXPECT_GT(r.labels.count, 4);
 }
 
+/// Whether the face holding most vertices of true patch `p` is fracture.
+bool patch_reads_fracture(const SegmentResult& r, const std::vector<int>& patch, int p) {
+  std::map<int, int> votes;
+  for (std::size_t v = 0; v < patch.size(); ++v)
+    if (patch[v] == p) ++votes[r.labels.face_of_vertex[v]];
+  const auto best = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; });
+  return r.fracture[best->first] != 0;
+}
+
+// Walls 10 and 6 ℓ in radius bend normals by 0.1 and 0.17 rad per edge:
+// their bending energy (0.01, 0.03) is far over the smallest automatic ϖ,
+// which a fragment with a real break gets, so the paper's measure calls
+// the smooth walls fracture there. The normal-fit residual sees surfaces
+// that bend evenly and keeps them original at its own smallest ϖ_fit.
+// (The rims, 4 ℓ wide between sharp creases, read rough either way: the
+// known limit for faces narrower than about 8 ℓ.)
+TEST(Pipeline, NarrowTubeWallsAreOriginalByFitResidualOnly) {
+  auto builder = test::tube(1.0, 0.6, 1.5, 64);
+  const auto patch = builder.patch_of_vertex();
+  SegmentParams params;
+  params.fit_threshold.fixed = params.fit_threshold.minimum;
+  const SegmentResult fit = segment(builder.mesh(), params);
+  SegmentParams paper;
+  paper.roughness.fit_residual = false;
+  paper.threshold.fixed = paper.threshold.minimum;
+  const SegmentResult bending = segment(builder.mesh(), paper);
+  for (int wall : {0, 1}) {
+    EXPECT_FALSE(patch_reads_fracture(fit, patch, wall)) << "wall " << wall;
+    EXPECT_TRUE(patch_reads_fracture(bending, patch, wall)) << "wall " << wall;
+  }
+}
+
 TEST(Pipeline, RoughTopIsTheOneFractureFace) {
   auto builder = test::box_with_rough_top(2.0, 1.5, 1.0, 0.04, 1.0);
   const auto patch = builder.patch_of_vertex();

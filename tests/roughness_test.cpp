@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace sherd {
 namespace {
@@ -34,27 +35,6 @@ TEST(Roughness, BendingEnergyOfASphereIsEdgeOverRadiusSquared) {
   const auto e = bending_energy(m.positions, normals, n, l);
   const double expected = (l / R) * (l / R);
   for (std::size_t v = 0; v < e.size(); ++v) EXPECT_NEAR(e[v], expected, 1e-4 * expected) << "vertex " << v;
-}
-
-TEST(Roughness, FaceRestrictedBendingEnergyIgnoresOtherFaces) {
-  // Flat 11×11 grid, h = ℓ = 1; face 0 = columns 0..4 with normal +z,
-  // face 1 = columns 5..10 with normal tilted 30°: ‖n_0 − n_1‖² =
-  // 2 − 2cos30° = 0.26795. Vertex (4,5) has six neighbours, two in face 1:
-  // (5,5) at distance 1 and (5,6) at √2, so e = (1/6)(0.26795/1 + 0.26795/2)
-  // = 0.066987; (5,5) likewise, through (4,5) and (4,4). Restricted to its
-  // own face, every vertex sees only equal normals: 0.
-  const auto g = test::grid(10, 10);
-  const auto face = g.labels([](int i, int) { return i <= 4 ? 0 : 1; }).face_of_vertex;
-  const float c = std::cos(std::numbers::pi_v<float> / 6), s = std::sin(std::numbers::pi_v<float> / 6);
-  std::vector<Vec3> normals(g.size());
-  for (std::uint32_t v = 0; v < g.size(); ++v) normals[v] = face[v] == 0 ? Vec3::UnitZ() : Vec3(s, 0, c);
-  const auto plain = bending_energy(g.mesh.positions, normals, g.neighbours, 1.0);
-  const float expected = float((2 - 2 * std::cos(std::numbers::pi / 6)) * 1.5 / 6);
-  EXPECT_NEAR(plain[g.at(4, 5)], expected, 1e-6f);
-  EXPECT_NEAR(plain[g.at(5, 5)], expected, 1e-6f);
-  EXPECT_EQ(plain[g.at(2, 5)], 0.0f);
-  const auto restricted = bending_energy(g.mesh.positions, normals, g.neighbours, 1.0, face);
-  for (float x : restricted) EXPECT_EQ(x, 0.0f);
 }
 
 TEST(Roughness, BallMeanOfAConstantIsTheConstant) {
@@ -120,22 +100,86 @@ TEST(Roughness, ConnectedBallDoesNotCrossAThinSlab) {
   EXPECT_GT(bottom, 500u);
 }
 
-TEST(Roughness, FaceRestrictedBallStopsAtTheFaceBoundary) {
-  // Flat grid split into face 0 (columns 0..4) with energy 1 and face 1
-  // (columns 5..10) with energy 0, ℓ = 1, radius 3. Restricted to faces,
-  // every vertex of face 0 reads exactly 1 and of face 1 exactly 0; without
-  // faces, (4,5) and (5,5) see both and read strictly between.
-  const auto g = test::grid(10, 10);
-  const auto face = g.labels([](int i, int) { return i <= 4 ? 0 : 1; }).face_of_vertex;
-  std::vector<float> energy(g.size());
-  for (std::uint32_t v = 0; v < g.size(); ++v) energy[v] = face[v] == 0 ? 1.0f : 0.0f;
-  const auto restricted =
-      integrate_over_ball(g.mesh.positions, energy, g.neighbours, 1.0, {.ball_radius = 3.0}, face);
-  for (std::uint32_t v = 0; v < g.size(); ++v) EXPECT_EQ(restricted[v], energy[v]) << "vertex " << v;
-  const auto plain = integrate_over_ball(g.mesh.positions, energy, g.neighbours, 1.0, {.ball_radius = 3.0});
-  for (std::uint32_t v : {g.at(4, 5), g.at(5, 5)}) {
-    EXPECT_GT(plain[v], 0.0f);
-    EXPECT_LT(plain[v], 1.0f);
+/// The normal-fit residual alone (integrate_over_ball's second output).
+std::vector<float> fit_residual(std::span<const Vec3> positions, std::span<const Vec3> normals, const Csr& neighbours,
+                                double mean_edge, const RoughnessParams& params = {}) {
+  std::vector<float> residual;
+  (void)integrate_over_ball(positions, std::vector<float>(positions.size(), 0.0f), neighbours, mean_edge, params,
+                            normals, &residual);
+  return residual;
+}
+
+/// Box vertices pushed onto the sphere of radius R around its centre, with
+/// the exact normals (p − c)/R.
+struct Sphere {
+  Mesh mesh;
+  Csr neighbours;
+  std::vector<Vec3> normals;
+  double mean_edge = 0;
+};
+Sphere sphere(float radius, double spacing) {
+  auto builder = test::box(2, 2, 2, spacing,
+                           [&](int, const Vec3& p) { return Vec3(radius * (p - Vec3::Ones()).normalized()); });
+  Sphere s{builder.mesh(), {}, {}, 0};
+  s.neighbours = vertex_neighbours(s.mesh);
+  for (const Vec3& p : s.mesh.positions) s.normals.push_back(p / radius);
+  s.mean_edge = mean_edge_length(s.mesh, s.neighbours);
+  return s;
+}
+
+TEST(Roughness, FitResidualOfASphereIsZeroWhereBendingEnergyIsNot) {
+  // In p's tangent frame the tangential normal of a sphere is (q − p)·t/R:
+  // exactly affine in the offset, so the fit leaves nothing. The bending
+  // energy is (ℓ/R)² ≈ 0.0025, above the smallest automatic ϖ (0.0015):
+  // the paper's measure calls this smooth ball rough.
+  const Sphere s = sphere(2.0f, 0.1);
+  std::vector<float> residual;
+  const auto energy = bending_energy(s.mesh.positions, s.normals, s.neighbours, s.mean_edge);
+  const auto bending =
+      integrate_over_ball(s.mesh.positions, energy, s.neighbours, s.mean_edge, {}, s.normals, &residual);
+  for (std::size_t v = 0; v < residual.size(); ++v) {
+    EXPECT_LT(residual[v], 1e-7f) << "vertex " << v;
+    EXPECT_GT(bending[v], 0.0015f) << "vertex " << v;
+  }
+}
+
+TEST(Roughness, FitResidualOfACylinderIsZero) {
+  // Grid rolled onto a cylinder of radius 3 spacings (a rim rounded tighter
+  // than the ball is wide), with its exact normals.
+  const double radius = 3;
+  auto g = test::grid(24, 12);
+  std::vector<Vec3> normals(g.size());
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    const double angle = g.col(v) / radius;
+    normals[v] = Vec3(float(std::sin(angle)), 0, float(std::cos(angle)));
+    g.mesh.positions[v] = Vec3(float(radius * std::sin(angle)), float(g.row(v)), float(radius * std::cos(angle)));
+  }
+  const double l = mean_edge_length(g.mesh, g.neighbours);
+  const auto residual = fit_residual(g.mesh.positions, normals, g.neighbours, l, {.ball_radius = 3.0});
+  for (std::size_t v = 0; v < residual.size(); ++v) EXPECT_LT(residual[v], 1e-6f) << "vertex " << v;
+}
+
+TEST(Roughness, FitResidualSeesRoughnessAndSharpCreases) {
+  // Heights of ±0.3 spacings at random: the normals wobble within every
+  // ball, which reads over three times the smallest automatic ϖ_fit. A
+  // sharp 90° fold (normals +z, then +x) is a step no affine fit follows:
+  // the fold line reads rough, a plane beside it reads 0.
+  std::mt19937 random(7);
+  std::vector<double> heights(17 * 17);
+  for (double& z : heights) z = 0.6 * (double(random()) / double(random.max()) - 0.5);
+  auto rough = test::grid(16, 16, 1.0, [&](int i, int j) { return heights[j * 17 + i]; });
+  const auto rough_normals = rough.normals();
+  const auto r = fit_residual(rough.mesh.positions, rough_normals, rough.neighbours, 1.0);
+  for (int j = 3; j <= 13; ++j)
+    for (int i = 3; i <= 13; ++i) EXPECT_GT(r[rough.at(i, j)], 0.001f) << i << "," << j;
+
+  const auto flat = test::grid(16, 16);
+  std::vector<Vec3> folded(flat.size());
+  for (std::uint32_t v = 0; v < flat.size(); ++v) folded[v] = flat.col(v) <= 8 ? Vec3::UnitZ() : Vec3::UnitX();
+  const auto f = fit_residual(flat.mesh.positions, folded, flat.neighbours, 1.0);
+  for (int j = 3; j <= 13; ++j) {
+    EXPECT_GT(f[flat.at(8, j)], 0.05f) << j;
+    EXPECT_EQ(f[flat.at(3, j)], 0.0f) << j;
   }
 }
 

@@ -60,7 +60,7 @@ class FragmentSet {
 
 /// One parameter calibration may change, with its candidate values.
 struct CalibrationAxis {
-  std::string name;  ///< the params key (see for_each_param), or "roughness_threshold"
+  std::string name;  ///< the params key (see for_each_param), or "roughness_threshold" / "fit_threshold"
   std::vector<double> candidates;
 };
 
@@ -87,7 +87,7 @@ struct CalibrationResult {
                                           std::span<const CalibrationAxis> axes, int rounds = 3,
                                           const std::function<void(const CalibrationStep&)>& progress = {});
 
-/// Sets the parameter `name` (a params key or "roughness_threshold") of
+/// Sets the parameter `name` (a params key or "roughness_threshold" / "fit_threshold") of
 /// `params` to `value`.
 /// \throw InvalidParams for an unknown name.
 void set_param(SegmentParams& params, const std::string& name, double value);

@@ -21,12 +21,6 @@ struct FaceTypeParams {
   /// Rings along a seam left out of the rough share, the seam itself being
   /// ring 0 (0 = count every vertex, as the paper). Default chosen by the quality sweep (bench/README.md).
   int seam_rings = 2;
-  /// Judge faces on a roughness whose ball stays inside each face (see
-  /// integrate_over_ball) instead of the paper's e_{k,r}. Default off: once
-  /// thin faces dissolve and the threshold splits per-face interior
-  /// medians, it no longer changes the benchmark (BA 0.942 vs 0.941) and
-  /// costs a second ball pass (bench/README.md).
-  bool face_restricted_roughness = false;
 };
 
 /// 1 where e_{k,r} > ϖ.

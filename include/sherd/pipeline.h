@@ -20,6 +20,7 @@
 #include "sherd/thin_faces.h"
 #include "sherd/vertex_order.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,7 +34,13 @@ struct SegmentParams {
   NoiseFaceParams noise;
   ThinFaceParams thin;
   RoughnessParams roughness;
+  /// ϖ, on e_{k,r}: rough points for the cylinder rule and the output, and
+  /// the face types when `roughness.fit_residual` is off.
   RoughThresholdParams threshold;
+  /// ϖ_fit, on the normal-fit residual: the face types when
+  /// `roughness.fit_residual` is on. Bounds chosen by the quality sweep
+  /// (bench/README.md); flat noisy scans sit near 1e-4, breaks near 1e-3.
+  RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 3e-4, .maximum = 0.01};
   FaceTypeParams face_types;
   MergingParams merging;
 };
@@ -56,6 +63,7 @@ struct PreparedMesh {
   std::vector<std::uint32_t> seeds;  ///< stage 3
   std::vector<float> bending;        ///< e_k·ℓ²
   std::vector<float> roughness;      ///< e_{k,r}
+  std::vector<float> fit_residual;   ///< when roughness_params.fit_residual
   StageTimings timings;
 };
 
@@ -65,12 +73,14 @@ struct SegmentResult {
   FaceLabels labels;                       ///< final faces per vertex
   std::vector<std::uint8_t> fracture;      ///< per face
   std::vector<float> roughness;            ///< per vertex: e_{k,r}
+  std::vector<float> fit_residual;         ///< per vertex, when judged by it
   std::vector<std::uint8_t> rough;         ///< per vertex: e_{k,r} > ϖ
   std::vector<std::uint8_t> edge;          ///< per vertex: edge point
   std::vector<std::int32_t> triangle_face; ///< per triangle: majority face
   std::vector<EdgeLine> lines;
   std::vector<FaceDescriptor> faces;
-  RoughThreshold threshold;
+  RoughThreshold threshold;                ///< ϖ
+  std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit, when judged by it
   std::int32_t grown_faces = 0;            ///< after region growing
   std::size_t noise_faces_merged = 0;
   std::size_t thin_faces_dissolved = 0;

@@ -6,11 +6,18 @@
 // mean of e_k over N_r(p): the part of the ball B_r(p) ∩ surface connected
 // to p through mesh edges inside the ball, so the far side of a thin sherd
 // does not leak in. p is a rough (fracture) point when e_{k,r}(p) > ϖ.
+//
+// Beyond the paper: e_{k,r} is curvature squared, so a rounded rim or a
+// small smooth bump reads as rough as a break. The normal-fit residual
+// (integrate_over_ball's second output) measures only what is left of the
+// normal field after an affine fit over the same ball, which any smooth
+// surface passes.
 #pragma once
 
 #include "sherd/mesh.h"
 
-#include <optional>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace sherd {
@@ -23,24 +30,37 @@ struct RoughnessParams {
   /// N_r(p) connected through mesh edges inside the ball (SPEC). false: the
   /// whole Euclidean ball B_r(p), for the ablation that shows why.
   bool connected_ball = true;
+  /// Also compute the normal-fit residual and judge faces by it (beyond the
+  /// paper). false: faces are judged by e_{k,r}, as in the paper. Default
+  /// chosen by the quality benchmark (bench/README.md).
+  bool fit_residual = true;
 };
 
-/// e_k(p)·ℓ² for every vertex (0 for isolated vertices). With `face` given,
-/// only neighbours of p's own face count (see integrate_over_ball).
+/// e_k(p)·ℓ² for every vertex (0 for isolated vertices).
 [[nodiscard]] std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                                                const Csr& neighbours, double mean_edge,
-                                                std::span<const std::int32_t> face = {});
+                                                const Csr& neighbours, double mean_edge);
 
-/// e_{k,r}: the mean of `energy` over the connected ball of radius
+/// e_{k,r}: the mean of `energy` over the ball N_r(p) of radius
 /// `params.ball_radius`·ℓ around every vertex.
 ///
-/// With `face` given (a face id per vertex), the ball is also cut at face
-/// boundaries: beyond the paper, a roughness that does not see across a
-/// crease, so a crease between two smooth faces no longer reads as rough
-/// on either side while a rough break stays rough inside its own face.
+/// With `fit_residual` given, also the normal-fit residual of `normals` over
+/// the same balls, from the one walk of the balls (the walk is what costs):
+/// a roughness that tells a smooth bend from a rough break. Over N_r(p) the
+/// tangential components (n·t₁, n·t₂) of the normals, in p's tangent frame,
+/// are fitted by least squares as affine functions of the tangential
+/// offset; the residual is their mean squared misfit (dimensionless).
+///
+/// On any smooth surface — plane, cylinder, sphere, a crease rounded wider
+/// than the ball — the tangential normal is, to first order, linear in the
+/// offset (the shape operator applied to it), so the fit leaves only noise;
+/// on a rough break the normal wobbles within the ball and the residual
+/// stays. A sharp crease inside the ball is a step and does leave a
+/// residual, but region growing cuts faces there and seams are left out of
+/// a face's share (face_types.h).
 [[nodiscard]] std::vector<float> integrate_over_ball(std::span<const Vec3> positions,
                                                      std::span<const float> energy, const Csr& neighbours,
                                                      double mean_edge, const RoughnessParams& params = {},
-                                                     std::span<const std::int32_t> face = {});
+                                                     std::span<const Vec3> normals = {},
+                                                     std::vector<float>* fit_residual = nullptr);
 
 }  // namespace sherd

@@ -78,9 +78,13 @@ std::vector<EvalScores> FragmentSet::score(const SegmentParams& params) {
 }
 
 std::vector<CalibrationAxis> default_calibration_axes() {
-  std::vector<double> thresholds;
-  for (int i = 0; i <= 16; ++i) thresholds.push_back(0.002 * std::pow(10.0, i / 8.0));  // 0.002 … 0.2
+  std::vector<double> thresholds, fit_thresholds;
+  for (int i = 0; i <= 16; ++i) {
+    thresholds.push_back(0.002 * std::pow(10.0, i / 8.0));        // 0.002 … 0.2
+    fit_thresholds.push_back(0.0001 * std::pow(10.0, i / 8.0));   // 0.0001 … 0.01
+  }
   return {
+      {"fit_threshold", fit_thresholds},
       {"roughness_threshold", thresholds},
       {"tau", {0.3, 0.4, 0.5, 0.6, 0.7}},
       {"beta", {6, 8, 10, 12, 14, 16, 20}},
@@ -91,11 +95,10 @@ std::vector<CalibrationAxis> default_calibration_axes() {
 }
 
 void set_param(SegmentParams& params, const std::string& name, double value) {
-  if (name == "roughness_threshold") {
-    params.threshold.fixed = value;
-    return;
-  }
   bool found = false;
+  for_each_threshold(params, [&](const char* key, RoughThresholdParams& t, const char*) {
+    if (name == key) t.fixed = value, found = true;
+  });
   for_each_param(params, [&](const char* key, auto& field, const char*) {
     if (name != key) return;
     found = true;

@@ -13,7 +13,9 @@ namespace sherd {
 nlohmann::json params_to_json(const SegmentParams& params) {
   nlohmann::json json = nlohmann::json::object();
   for_each_param(params, [&](const char* name, const auto& value, const char*) { json[name] = value; });
-  json["roughness_threshold"] = params.threshold.fixed ? nlohmann::json(*params.threshold.fixed) : nlohmann::json("auto");
+  for_each_threshold(params, [&](const char* name, const RoughThresholdParams& t, const char*) {
+    json[name] = t.fixed ? nlohmann::json(*t.fixed) : nlohmann::json("auto");
+  });
   return json;
 }
 
@@ -21,12 +23,13 @@ void params_from_json(const nlohmann::json& json, SegmentParams& params) {
   if (!json.is_object()) throw InvalidParams("parameters must be a JSON object");
   for (const auto& [key, value] : json.items()) {
     bool known = false;
-    if (key == "roughness_threshold") {
+    for_each_threshold(params, [&](const char* name, RoughThresholdParams& t, const char*) {
+      if (key != name) return;
       known = true;
-      if (value.is_string() && value.get<std::string>() == "auto") params.threshold.fixed.reset();
-      else if (value.is_number()) params.threshold.fixed = value.get<double>();
-      else throw InvalidParams("roughness_threshold must be a number or \"auto\"");
-    }
+      if (value.is_string() && value.get<std::string>() == "auto") t.fixed.reset();
+      else if (value.is_number()) t.fixed = value.get<double>();
+      else throw InvalidParams(fmt::format("{} must be a number or \"auto\"", name));
+    });
     for_each_param(params, [&](const char* name, auto& field, const char*) {
       if (key != name) return;
       known = true;
@@ -38,7 +41,8 @@ void params_from_json(const nlohmann::json& json, SegmentParams& params) {
       field = value.get<T>();
     });
     // Keys a report carries beside the parameters are ignored, not errors.
-    if (!known && key != "roughness_threshold_used") throw InvalidParams(fmt::format("unknown parameter {}", key));
+    if (!known && key != "roughness_threshold_used" && key != "fit_threshold_used")
+      throw InvalidParams(fmt::format("unknown parameter {}", key));
   }
 }
 

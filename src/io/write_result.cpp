@@ -3,6 +3,8 @@
 #include "sherd/io/params_json.h"
 #include "sherd/io/write_mesh.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -47,12 +49,17 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
   report["input"] = c.input.string();
   json params = params_to_json(c.params);
   params["roughness_threshold_used"] = r.threshold.value;
+  if (r.fit_threshold) params["fit_threshold_used"] = r.fit_threshold->value;
   report["parameters"] = params;
-  report["roughness_threshold"] = {{"value", r.threshold.value},
-                                   {"automatic", r.threshold.automatic},
-                                   {"method", r.threshold.automatic ? "otsu on log10 e_kr, clamped" : "given"},
-                                   {"otsu", r.threshold.otsu},
-                                   {"separability", r.threshold.separability}};
+  const auto threshold_report = [](const RoughThreshold& t, const char* measure) {
+    return json{{"value", t.value},
+                {"automatic", t.automatic},
+                {"method", t.automatic ? fmt::format("otsu on log10 {} of the faces, clamped", measure) : "given"},
+                {"otsu", t.otsu},
+                {"separability", t.separability}};
+  };
+  report["roughness_threshold"] = threshold_report(r.threshold, "e_kr");
+  if (r.fit_threshold) report["fit_threshold"] = threshold_report(*r.fit_threshold, "fit residual");
   report["mesh"] = {{"vertices", mesh.vertex_count()},
                     {"triangles", mesh.triangle_count()},
                     {"mean_edge_length", c.mean_edge}};
@@ -124,7 +131,7 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& o
     const auto rgb = face_colour(f, fracture[v] != 0);
     red[v] = rgb[0], green[v] = rgb[1], blue[v] = rgb[2];
   }
-  const PlyVertexProperty properties[] = {
+  std::vector<PlyVertexProperty> properties = {
       {"segment", std::span<const std::int32_t>(r.labels.face_of_vertex)},
       {"fracture", std::span<const std::uint8_t>(fracture)},
       {"edge", std::span<const std::uint8_t>(r.edge)},
@@ -133,6 +140,7 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& o
       {"green", std::span<const std::uint8_t>(green)},
       {"blue", std::span<const std::uint8_t>(blue)},
   };
+  if (!r.fit_residual.empty()) properties.push_back({"fit_residual", std::span<const float>(r.fit_residual)});
   const auto start = std::chrono::steady_clock::now();
   write_ply(paths[0], mesh, properties);
   std::vector<std::vector<std::uint32_t>> polylines;

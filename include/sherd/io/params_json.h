@@ -11,8 +11,8 @@
 namespace sherd {
 
 /// Visits every scalar parameter as (name, field, help): the one list that
-/// the JSON reader and writer and the CLI flags share. The roughness
-/// threshold ϖ (a number or automatic) is handled apart.
+/// the JSON reader and writer and the CLI flags share. The thresholds ϖ and
+/// ϖ_fit (a number or automatic) are listed by for_each_threshold.
 template <class Params, class Visit>
 void for_each_param(Params& p, Visit&& visit) {
   visit("smoothing_iterations", p.smoothing.iterations, "Laplace smoothing iterations (paper: 3)");
@@ -22,13 +22,16 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("thin_face_width", p.thin.min_width, "faces narrower than this many rings dissolve (0: off)");
   visit("ball_radius", p.roughness.ball_radius, "r: roughness ball radius, in mean edge lengths");
   visit("connected_ball", p.roughness.connected_ball, "roughness ball connected through the mesh (0: Euclidean)");
+  visit("fit_residual", p.roughness.fit_residual,
+        "judge faces by the normal-fit residual, which smooth bends pass (0: by e_kr, as the paper)");
   visit("roughness_floor", p.threshold.log_floor, "automatic threshold: floor under e_kr before the log");
   visit("roughness_threshold_min", p.threshold.minimum, "automatic threshold: smallest value");
   visit("roughness_threshold_max", p.threshold.maximum, "automatic threshold: largest value");
+  visit("fit_floor", p.fit_threshold.log_floor, "automatic fit threshold: floor under the residual before the log");
+  visit("fit_threshold_min", p.fit_threshold.minimum, "automatic fit threshold: smallest value");
+  visit("fit_threshold_max", p.fit_threshold.maximum, "automatic fit threshold: largest value");
   visit("tau", p.face_types.tau, "share of rough points above which a face is fracture");
   visit("seam_rings", p.face_types.seam_rings, "rings along seams left out of a face's rough share");
-  visit("face_restricted_roughness", p.face_types.face_restricted_roughness,
-        "judge faces on roughness whose ball stays inside the face");
   visit("gamma", p.merging.gamma, "merge adjacent same-type faces whose normals differ less, degrees");
   visit("rho", p.merging.rho, "cylinder rule: smooth share of a seam above which original faces merge");
   visit("splinter_share", p.merging.splinter_share,
@@ -36,6 +39,16 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("merge_similar", p.merging.similar_normals, "merging rule a (similar normals) on/off");
   visit("merge_enclosed", p.merging.enclosed_fracture, "merging rule b (enclosed fracture face) on/off");
   visit("cylinder_rule", p.merging.cylinder_rule, "merging rule c (cylinder rule) on/off");
+}
+
+/// Visits the two thresholds as (name, params, help): a fixed number, or
+/// automatic when `params.fixed` is empty.
+template <class Params, class Visit>
+void for_each_threshold(Params& p, Visit&& visit) {
+  visit("roughness_threshold", p.threshold,
+        "varpi: e_kr above which a point is rough: a number, or auto (Otsu on log e_kr)");
+  visit("fit_threshold", p.fit_threshold,
+        "varpi_fit: fit residual above which a point counts as rough for the face types: a number, or auto (Otsu)");
 }
 
 /// Every parameter under its flag name (omega, beta, gamma, ...).
