@@ -95,6 +95,7 @@ void validate(const SegmentParams& p) {
                     "automatic fit threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
   require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
+  require(p.thin.edge_strip_width >= 0 && p.thin.edge_strip_width <= 255, "edge strip width must be in 0..255");
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
@@ -126,12 +127,16 @@ PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const R
   return p;
 }
 
+bool prepared_with(const PreparedMesh& p, const SegmentParams& params) {
+  return params.smoothing.iterations == p.smoothing.iterations &&
+         params.roughness.ball_radius == p.roughness_params.ball_radius &&
+         params.roughness.connected_ball == p.roughness_params.connected_ball &&
+         params.roughness.fit_residual == p.roughness_params.fit_residual;
+}
+
 SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   validate(params);
-  if (params.smoothing.iterations != p.smoothing.iterations ||
-      params.roughness.ball_radius != p.roughness_params.ball_radius ||
-      params.roughness.connected_ball != p.roughness_params.connected_ball ||
-      params.roughness.fit_residual != p.roughness_params.fit_residual)
+  if (!prepared_with(p, params))
     throw InvalidParams("segment: smoothing and roughness differ from those the mesh was prepared with");
   SegmentResult r;
   auto& t = r.timings;
@@ -153,11 +158,13 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   r.roughness = p.roughness;
   r.fit_residual = p.fit_residual;
   r.rough = rough_points(p.roughness, r.threshold.value);
-  const auto types = timed(t, "face_types", [&] {
+  auto types = timed(t, "face_types", [&] {
     return classify_faces(grown, interior,
                           r.fit_threshold ? rough_points(p.fit_residual, r.fit_threshold->value) : r.rough,
                           params.face_types.tau);
   });
+  r.edge_strips_dissolved =
+      timed(t, "edge_strips", [&] { return dissolve_edge_strips(grown, types, p.normals, p.neighbours, params.thin); });
   r.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
     return merge_faces(grown, types, p.normals, p.neighbours, r.rough, params.merging);

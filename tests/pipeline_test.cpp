@@ -55,11 +55,11 @@ TEST(Pipeline, BoxHasSixOriginalFacesAndTwelveCreases) {
   EXPECT_GT(agreement(r, patch, 6), 0.95);
 }
 
-// The walls are 51 and 36 edge lengths in radius: a curved wall bends
-// normals by ℓ/R per edge, so its bending energy is (ℓ/R)² = 0.0004 and
-// 0.0008, below the smallest automatic threshold (0.0015); the rims are 15 ℓ
-// wide. Walls under about 25 ℓ in radius, and faces under about 8 ℓ wide,
-// read as rough (limits noted in bench/README.md).
+// The walls are 51 and 36 edge lengths in radius, the rims 15 ℓ wide: the
+// walls are one face each only through the cylinder rule, whose seams
+// between wall pieces are smooth ((ℓ/R)² = 0.0004 and 0.0008, below the
+// smallest automatic ϖ); faces under about 8 ℓ wide read as rough (limits
+// noted in bench/README.md).
 TEST(Pipeline, TubeWallsStayOneFaceEach) {
   auto builder = test::tube(1.0, 0.7, 1.2, 320);
   const auto patch = builder.patch_of_vertex();

@@ -130,16 +130,16 @@ Sphere sphere(float radius, double spacing) {
 TEST(Roughness, FitResidualOfASphereIsZeroWhereBendingEnergyIsNot) {
   // In p's tangent frame the tangential normal of a sphere is (q − p)·t/R:
   // exactly affine in the offset, so the fit leaves nothing. The bending
-  // energy is (ℓ/R)² ≈ 0.0025, above the smallest automatic ϖ (0.0015):
-  // the paper's measure calls this smooth ball rough.
-  const Sphere s = sphere(2.0f, 0.1);
+  // energy is (ℓ/R)² ≈ 0.01, above the smallest automatic ϖ (0.005): the
+  // paper's measure calls this smooth ball rough.
+  const Sphere s = sphere(2.0f, 0.2);
   std::vector<float> residual;
   const auto energy = bending_energy(s.mesh.positions, s.normals, s.neighbours, s.mean_edge);
   const auto bending =
       integrate_over_ball(s.mesh.positions, energy, s.neighbours, s.mean_edge, {}, s.normals, &residual);
   for (std::size_t v = 0; v < residual.size(); ++v) {
     EXPECT_LT(residual[v], 1e-7f) << "vertex " << v;
-    EXPECT_GT(bending[v], 0.0015f) << "vertex " << v;
+    EXPECT_GT(bending[v], 0.005f) << "vertex " << v;
   }
 }
 

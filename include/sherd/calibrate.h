@@ -54,8 +54,6 @@ class FragmentSet {
  private:
   std::vector<LabelledFragment> fragments_;
   std::vector<PreparedMesh> prepared_;
-  SmoothingParams prepared_smoothing_;
-  RoughnessParams prepared_roughness_;
 };
 
 /// One parameter calibration may change, with its candidate values.

@@ -84,6 +84,7 @@ struct SegmentResult {
   std::int32_t grown_faces = 0;            ///< after region growing
   std::size_t noise_faces_merged = 0;
   std::size_t thin_faces_dissolved = 0;
+  std::size_t edge_strips_dissolved = 0;
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
   std::vector<std::string> warnings;
@@ -94,6 +95,9 @@ struct SegmentResult {
 /// on a copy of `mesh` in internal order.
 [[nodiscard]] PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing = {},
                                    const RoughnessParams& roughness = {});
+
+/// Whether `prepared` was made with `params.smoothing` and `params.roughness`.
+[[nodiscard]] bool prepared_with(const PreparedMesh& prepared, const SegmentParams& params);
 
 /// Stages 4–8 on a prepared mesh. `params.smoothing` and `params.roughness`
 /// must be those `prepared` was made with.

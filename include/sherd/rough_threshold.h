@@ -22,7 +22,7 @@ struct RoughThresholdParams {
   /// Floor under e before taking the log.
   double log_floor = 1e-4;
   /// Smallest automatic ϖ. Default chosen by the quality sweep (bench/README.md).
-  double minimum = 0.0015;
+  double minimum = 0.005;
   /// Largest automatic ϖ. Default chosen by the quality sweep (bench/README.md).
   double maximum = 0.2;
 };

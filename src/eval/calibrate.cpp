@@ -53,17 +53,11 @@ FragmentSet::FragmentSet(std::vector<LabelledFragment> fragments) : fragments_(s
 
 std::vector<EvalScores> FragmentSet::score(const SegmentParams& params) {
   validate(params);
-  const bool stale = prepared_.size() != fragments_.size() ||
-                     prepared_smoothing_.iterations != params.smoothing.iterations ||
-                     prepared_roughness_.ball_radius != params.roughness.ball_radius ||
-                     prepared_roughness_.connected_ball != params.roughness.connected_ball;
-  if (stale) {
+  if (prepared_.size() != fragments_.size() || (!prepared_.empty() && !prepared_with(prepared_[0], params))) {
     prepared_.resize(fragments_.size());
     tbb::parallel_for(std::size_t{0}, fragments_.size(), [&](std::size_t i) {
       prepared_[i] = prepare(fragments_[i].mesh, params.smoothing, params.roughness);
     });
-    prepared_smoothing_ = params.smoothing;
-    prepared_roughness_ = params.roughness;
   }
   std::vector<EvalScores> scores(fragments_.size());
   tbb::parallel_for(std::size_t{0}, fragments_.size(), [&](std::size_t i) {

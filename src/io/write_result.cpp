@@ -83,6 +83,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"crease_lines", kinds[2]},
                        {"grown_faces", r.grown_faces},
                        {"noise_faces_merged", r.noise_faces_merged},
+                       {"thin_faces_dissolved", r.thin_faces_dissolved},
+                       {"edge_strips_dissolved", r.edge_strips_dissolved},
                        {"faces_before_merging", r.faces_before_merging},
                        {"similar_merges", r.similar_merges},
                        {"enclosed_merges", r.enclosed_merges},
