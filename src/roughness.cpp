@@ -1,10 +1,12 @@
 #include "sherd/roughness.h"
 
+#include <Eigen/Cholesky>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <unordered_map>
 
@@ -101,50 +103,79 @@ void for_each_ball(std::span<const Vec3> positions, const Csr& neighbours, float
   });
 }
 
-/// Sums over a ball for the affine fit of the tangential normal (a, b) as
-/// functions of the tangential offset (u, v), all in p's tangent frame
-/// (offsets in units of ℓ).
-class TangentialFit {
- public:
-  TangentialFit(const Vec3& normal, const Vec3& centre, double unit)
-      : t1_(normal.unitOrthogonal()), t2_(normal.cross(t1_)), centre_(centre), unit_(static_cast<float>(unit)) {}
-
-  void add(const Vec3& position, const Vec3& normal) {
-    const Vec3 offset = (position - centre_) * unit_;
-    const double u = offset.dot(t1_), v = offset.dot(t2_), a = normal.dot(t1_), b = normal.dot(t2_);
-    n_ += 1, su_ += u, sv_ += v, sa_ += a, sb_ += b;
-    suu_ += u * u, suv_ += u * v, svv_ += v * v;
-    sua_ += u * a, sva_ += v * a, sub_ += u * b, svb_ += v * b;
-    saa_ += a * a + b * b;
+/// The normal-fit residual of p's ball (see roughness.h): the mean squared
+/// misfit of the tangential normal m = (n·t₁, n·t₂), in p's tangent frame,
+/// fitted by least squares as c₀ + c₁x + c₂x² + c₃x³ + c₄y, where x runs
+/// across the direction in which the normal bends most and y along it.
+/// That direction comes from a first, affine fit of m over (u, v).
+/// Offsets are in units of ℓ. A small ridge on every coefficient but c₀
+/// keeps a ball of one or two vertices, or of collinear ones, solvable.
+double normal_fit_residual(std::span<const Vec3> positions, std::span<const Vec3> normals, std::size_t p,
+                           std::span<const std::uint32_t> ball, double unit) {
+  const Vec3 axis = normals[p], t1 = axis.unitOrthogonal(), t2 = axis.cross(t1), centre = positions[p];
+  const auto scale = static_cast<float>(unit);
+  const double count = static_cast<double>(ball.size()), ridge = 1e-3 * count;
+  // Affine fit from centred sums (plain sums: a profile showed Eigen's
+  // small-matrix updates at 2.5× the cost of the whole ball walk).
+  // Per member (u, v, a, b): its tangential offset and normal, kept for the
+  // second fit (one buffer per thread, no allocation once warm).
+  thread_local std::vector<std::array<double, 4>> members;
+  members.clear();
+  double su = 0, sv = 0, sa = 0, sb = 0, suu = 0, suv = 0, svv = 0, sua = 0, sub = 0, sva = 0, svb = 0;
+  for (std::uint32_t q : ball) {
+    const Vec3 offset = (positions[q] - centre) * scale;
+    const double u = offset.dot(t1), v = offset.dot(t2), a = normals[q].dot(t1), b = normals[q].dot(t2);
+    members.push_back({u, v, a, b});
+    su += u, sv += v, sa += a, sb += b;
+    suu += u * u, suv += u * v, svv += v * v, sua += u * a, sub += u * b, sva += v * a, svb += v * b;
   }
-
-  /// Mean squared residual of the least-squares fit. A small ridge on the
-  /// slopes keeps a ball of one or two vertices, or of collinear ones,
-  /// solvable.
-  [[nodiscard]] double mean_squared_residual() const {
-    if (n_ == 0) return 0;
-    // Centred sums: the constant term of the fit absorbs the means.
-    const double cuu = suu_ - su_ * su_ / n_, cuv = suv_ - su_ * sv_ / n_, cvv = svv_ - sv_ * sv_ / n_;
-    const double cua = sua_ - su_ * sa_ / n_, cva = sva_ - sv_ * sa_ / n_;
-    const double cub = sub_ - su_ * sb_ / n_, cvb = svb_ - sv_ * sb_ / n_;
-    const double total = saa_ - (sa_ * sa_ + sb_ * sb_) / n_;
-    const double ridge = 1e-3 * n_, ruu = cuu + ridge, rvv = cvv + ridge;
-    const double det = ruu * rvv - cuv * cuv;
-    // Slopes (pa, qa) of a and (pb, qb) of b; the residual sum of squares
-    // is total − 2·cᵀs + cᵀCc for each, which is exact with the ridge too.
-    const double pa = (rvv * cua - cuv * cva) / det, qa = (ruu * cva - cuv * cua) / det;
-    const double pb = (rvv * cub - cuv * cvb) / det, qb = (ruu * cvb - cuv * cub) / det;
-    const auto quadratic = [&](double p, double q) { return p * p * cuu + 2 * p * q * cuv + q * q * cvv; };
-    const double rss = total - 2 * (pa * cua + qa * cva + pb * cub + qb * cvb) + quadratic(pa, qa) + quadratic(pb, qb);
-    return std::max(0.0, rss) / n_;
+  const double cuu = suu - su * su / count + ridge, cuv = suv - su * sv / count, cvv = svv - sv * sv / count + ridge;
+  const double cua = sua - su * sa / count, cub = sub - su * sb / count;
+  const double cva = sva - sv * sa / count, cvb = svb - sv * sb / count;
+  const double det = cuu * cvv - cuv * cuv;
+  // Slopes: row (∂a/∂u, ∂b/∂u), row (∂a/∂v, ∂b/∂v).
+  const double au = (cvv * cua - cuv * cva) / det, bu = (cvv * cub - cuv * cvb) / det;
+  const double av = (cuu * cva - cuv * cua) / det, bv = (cuu * cvb - cuv * cub) / det;
+  // Across: the unit direction d maximising ‖slopesᵀ d‖, the top
+  // eigenvector of the 2×2 matrix slopes·slopesᵀ, in closed form.
+  const double m00 = au * au + bu * bu, m01 = au * av + bu * bv, m11 = av * av + bv * bv;
+  const double top = 0.5 * (m00 + m11) + std::hypot(0.5 * (m00 - m11), m01);
+  Eigen::Vector2d across = top - m11 >= top - m00 ? Eigen::Vector2d(top - m11, m01) : Eigen::Vector2d(m01, top - m00);
+  across = across.squaredNorm() > 0 ? across.normalized() : Eigen::Vector2d(1, 0);  // no bend: any direction
+  const double cx = across.x(), cy = across.y();
+  // The generalized-cylinder fit: basis (1, x, x², x³, y). Its Gram matrix
+  // needs Σxᵏ (k ≤ 6), Σxᵏy (k ≤ 3) and Σy²; its moments Σxᵏm, Σym.
+  std::array<double, 7> xk{};
+  std::array<double, 4> xky{};
+  double yy = 0, square = 0;
+  std::array<Eigen::Vector2d, 5> moment;
+  moment.fill(Eigen::Vector2d::Zero());
+  for (const auto& [u, v, a, b] : members) {
+    const Eigen::Vector2d m(a, b);
+    const double x = cx * u + cy * v, y = cx * v - cy * u;
+    const double x2 = x * x, x3 = x2 * x;
+    xk[0] += 1, xk[1] += x, xk[2] += x2, xk[3] += x3, xk[4] += x2 * x2, xk[5] += x2 * x3, xk[6] += x3 * x3;
+    xky[0] += y, xky[1] += x * y, xky[2] += x2 * y, xky[3] += x3 * y;
+    moment[0] += m, moment[1] += x * m, moment[2] += x2 * m, moment[3] += x3 * m;
+    yy += y * y;
+    moment[4] += y * m;
+    square += m.squaredNorm();
   }
-
- private:
-  Vec3 t1_, t2_, centre_;
-  float unit_;
-  double n_ = 0, su_ = 0, sv_ = 0, sa_ = 0, sb_ = 0, suu_ = 0, suv_ = 0, svv_ = 0;
-  double sua_ = 0, sva_ = 0, sub_ = 0, svb_ = 0, saa_ = 0;
-};
+  Eigen::Matrix<double, 5, 5> gram;
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) gram(i, k) = xk[i + k];
+  for (int i = 0; i < 4; ++i) gram(i, 4) = gram(4, i) = xky[i];
+  gram(4, 4) = yy;
+  Eigen::Matrix<double, 5, 2> moments;
+  for (int i = 0; i < 5; ++i) moments.row(i) = moment[i].transpose();
+  Eigen::Matrix<double, 5, 5> regularised = gram;
+  regularised.diagonal().tail<4>().array() += ridge;
+  const Eigen::Matrix<double, 5, 2> fit = regularised.llt().solve(moments);  // positive definite by the ridge
+  // Residual sum of squares, exact with the ridge too.
+  const double squared_residuals =
+      square - 2 * (fit.transpose() * moments).trace() + (fit.transpose() * gram * fit).trace();
+  return std::max(0.0, squared_residuals) / count;
+}
 
 }  // namespace
 
@@ -158,10 +189,8 @@ std::vector<float> integrate_over_ball(std::span<const Vec3> positions, std::spa
                   double sum = 0.0;
                   for (std::uint32_t q : ball) sum += energy[q];
                   integrated[p] = static_cast<float>(sum / static_cast<double>(ball.size()));
-                  if (!fit_residual) return;
-                  TangentialFit fit(normals[p], positions[p], 1.0 / mean_edge);
-                  for (std::uint32_t q : ball) fit.add(positions[q], normals[q]);
-                  (*fit_residual)[p] = static_cast<float>(fit.mean_squared_residual());
+                  if (fit_residual)
+                    (*fit_residual)[p] = static_cast<float>(normal_fit_residual(positions, normals, p, ball, 1.0 / mean_edge));
                 });
   return integrated;
 }

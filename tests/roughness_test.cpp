@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -129,7 +130,8 @@ Sphere sphere(float radius, double spacing) {
 
 TEST(Roughness, FitResidualOfASphereIsZeroWhereBendingEnergyIsNot) {
   // In p's tangent frame the tangential normal of a sphere is (q − p)·t/R:
-  // exactly affine in the offset, so the fit leaves nothing. The bending
+  // exactly affine in the offset, so the fit leaves nothing but the bias
+  // of its small ridge, far below the smallest ϖ_fit (1.5e-4). The bending
   // energy is (ℓ/R)² ≈ 0.01, above the smallest automatic ϖ (0.005): the
   // paper's measure calls this smooth ball rough.
   const Sphere s = sphere(2.0f, 0.2);
@@ -138,14 +140,15 @@ TEST(Roughness, FitResidualOfASphereIsZeroWhereBendingEnergyIsNot) {
   const auto bending =
       integrate_over_ball(s.mesh.positions, energy, s.neighbours, s.mean_edge, {}, s.normals, &residual);
   for (std::size_t v = 0; v < residual.size(); ++v) {
-    EXPECT_LT(residual[v], 1e-7f) << "vertex " << v;
+    EXPECT_LT(residual[v], 1e-5f) << "vertex " << v;
     EXPECT_GT(bending[v], 0.005f) << "vertex " << v;
   }
 }
 
 TEST(Roughness, FitResidualOfACylinderIsZero) {
   // Grid rolled onto a cylinder of radius 3 spacings (a rim rounded tighter
-  // than the ball is wide), with its exact normals.
+  // than the ball is wide), with its exact normals: sin(x/R) across, to
+  // within the fit's cubic; the open border's one-sided balls read highest.
   const double radius = 3;
   auto g = test::grid(24, 12);
   std::vector<Vec3> normals(g.size());
@@ -156,14 +159,43 @@ TEST(Roughness, FitResidualOfACylinderIsZero) {
   }
   const double l = mean_edge_length(g.mesh, g.neighbours);
   const auto residual = fit_residual(g.mesh.positions, normals, g.neighbours, l, {.ball_radius = 3.0});
-  for (std::size_t v = 0; v < residual.size(); ++v) EXPECT_LT(residual[v], 1e-6f) << "vertex " << v;
+  for (std::size_t v = 0; v < residual.size(); ++v) EXPECT_LT(residual[v], 1e-5f) << "vertex " << v;
+}
+
+TEST(Roughness, FitResidualOfARoundedEdgeIsSmallEvenWhereTheArcMeetsAFlat) {
+  // A 90° edge rounded to 2.5 spacings between two flats, exact positions
+  // and normals along the profile (arc length = column; the arc spans
+  // columns 10 to 13.9). Where the arc meets a flat the normal's slope
+  // jumps. An affine fit misses that kink: 0.0065–0.018 on columns 9–11 and
+  // 13–15 (least squares in numpy on the same balls), up to 18 times the
+  // median of a break (about 0.001). The cubic across the bend takes it up
+  // to under 0.003 there, and to nothing on the flats and the arc.
+  const double radius = 2.5, start = 10, arc = radius * std::numbers::pi / 2;
+  auto g = test::grid(30, 10);
+  std::vector<Vec3> normals(g.size());
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    const double s = g.col(v);
+    const double turn = std::clamp((s - start) / radius, 0.0, std::numbers::pi / 2);
+    // Profile point: flat to `start`, the arc, then straight up.
+    const double x = std::min(s, start) + radius * std::sin(turn);
+    const double z = radius * (1 - std::cos(turn)) + std::max(0.0, s - start - arc);
+    g.mesh.positions[v] = Vec3(float(x), float(g.row(v)), float(z));
+    normals[v] = Vec3(float(-std::sin(turn)), 0, float(std::cos(turn)));
+  }
+  const auto residual = fit_residual(g.mesh.positions, normals, g.neighbours, 1.0);
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    if (g.row(v) < 2 || g.row(v) > 8) continue;  // the open ends: one-sided balls
+    const int column = g.col(v);
+    const bool junction = std::abs(column - 10) <= 1 || std::abs(column - 14) <= 1;
+    EXPECT_LT(residual[v], junction ? 3e-3f : 1e-4f) << "column " << column;
+  }
 }
 
 TEST(Roughness, FitResidualSeesRoughnessAndSharpCreases) {
   // Heights of ±0.3 spacings at random: the normals wobble within every
-  // ball, which reads over three times the smallest automatic ϖ_fit. A
-  // sharp 90° fold (normals +z, then +x) is a step no affine fit follows:
-  // the fold line reads rough, a plane beside it reads 0.
+  // ball, which reads over six times the smallest automatic ϖ_fit. A sharp
+  // 90° fold (normals +z, then +x) is a step no cubic follows: the fold
+  // line reads rough, a plane beside it reads 0.
   std::mt19937 random(7);
   std::vector<double> heights(17 * 17);
   for (double& z : heights) z = 0.6 * (double(random()) / double(random.max()) - 0.5);
@@ -178,7 +210,7 @@ TEST(Roughness, FitResidualSeesRoughnessAndSharpCreases) {
   for (std::uint32_t v = 0; v < flat.size(); ++v) folded[v] = flat.col(v) <= 8 ? Vec3::UnitZ() : Vec3::UnitX();
   const auto f = fit_residual(flat.mesh.positions, folded, flat.neighbours, 1.0);
   for (int j = 3; j <= 13; ++j) {
-    EXPECT_GT(f[flat.at(8, j)], 0.05f) << j;
+    EXPECT_GT(f[flat.at(8, j)], 0.01f) << j;
     EXPECT_EQ(f[flat.at(3, j)], 0.0f) << j;
   }
 }

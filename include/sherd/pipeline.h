@@ -39,8 +39,8 @@ struct SegmentParams {
   RoughThresholdParams threshold;
   /// ϖ_fit, on the normal-fit residual: the face types when
   /// `roughness.fit_residual` is on. Bounds chosen by the quality sweep
-  /// (bench/README.md); flat noisy scans sit near 1e-4, breaks near 1e-3.
-  RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 3e-4, .maximum = 0.01};
+  /// (bench/README.md); flat noisy scans sit below 1e-4, breaks near 1e-3.
+  RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 1.5e-4, .maximum = 0.01};
   FaceTypeParams face_types;
   MergingParams merging;
 };

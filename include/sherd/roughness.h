@@ -10,8 +10,8 @@
 // Beyond the paper: e_{k,r} is curvature squared, so a rounded rim or a
 // small smooth bump reads as rough as a break. The normal-fit residual
 // (integrate_over_ball's second output) measures only what is left of the
-// normal field after an affine fit over the same ball, which any smooth
-// surface passes.
+// normal field after a fit over the same ball that any smooth surface, and
+// any rounded edge, passes.
 #pragma once
 
 #include "sherd/mesh.h"
@@ -44,19 +44,24 @@ struct RoughnessParams {
 /// `params.ball_radius`·ℓ around every vertex.
 ///
 /// With `fit_residual` given, also the normal-fit residual of `normals` over
-/// the same balls, from the one walk of the balls (the walk is what costs):
-/// a roughness that tells a smooth bend from a rough break. Over N_r(p) the
-/// tangential components (n·t₁, n·t₂) of the normals, in p's tangent frame,
-/// are fitted by least squares as affine functions of the tangential
-/// offset; the residual is their mean squared misfit (dimensionless).
+/// the same balls, from the one walk of the balls: a roughness that tells a
+/// smooth bend from a rough break. Over N_r(p) the tangential components
+/// (n·t₁, n·t₂) of the normals, in p's tangent frame, are fitted by least
+/// squares as c₀ + c₁x + c₂x² + c₃x³ + c₄y, x across the direction in which
+/// the normal bends most (from a first, affine fit) and y along it; the
+/// residual is their mean squared misfit (dimensionless).
 ///
-/// On any smooth surface — plane, cylinder, sphere, a crease rounded wider
-/// than the ball — the tangential normal is, to first order, linear in the
-/// offset (the shape operator applied to it), so the fit leaves only noise;
-/// on a rough break the normal wobbles within the ball and the residual
-/// stays. A sharp crease inside the ball is a step and does leave a
-/// residual, but region growing cuts faces there and seams are left out of
-/// a face's share (face_types.h).
+/// On any smooth surface — plane, cylinder, sphere — the tangential normal
+/// is, to first order, linear in the offset (the shape operator applied to
+/// it); across a rounded edge or rim it follows the rounding's profile,
+/// which the cubic takes up — where an arc meets a flat, the kink leaves
+/// about a tenth of what an affine fit leaves, which read rounded edges
+/// 2.5 ℓ in radius rougher than breaks. So the fit leaves little but noise
+/// there, while on a rough break the normal wobbles within the ball in
+/// every direction and the residual stays. A sharp crease
+/// inside the ball is a step and does leave a residual, but region growing
+/// cuts faces there and seams are left out of a face's share
+/// (face_types.h).
 [[nodiscard]] std::vector<float> integrate_over_ball(std::span<const Vec3> positions,
                                                      std::span<const float> energy, const Csr& neighbours,
                                                      double mean_edge, const RoughnessParams& params = {},
