@@ -20,7 +20,7 @@ struct FaceTypeParams {
   double tau = 0.5;
   /// Rings along a seam left out of the rough share, the seam itself being
   /// ring 0 (0 = count every vertex, as the paper). Default chosen by the quality sweep (bench/README.md).
-  int seam_rings = 2;
+  int seam_rings = 3;
 };
 
 /// 1 where e_{k,r} > ϖ.
