@@ -182,11 +182,17 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
       if (m) continue;
     }
     if (params.splinter_share > 0) {
-      // Per root: the neighbour it shares the longest seam with.
+      // Per root: the neighbour it shares the longest seam with, one of its
+      // own type first (its type rests on its own interior; the longest
+      // seam of a strip is often with the other type).
       std::vector<std::uint32_t> best_seam(labels.count, 0), best(labels.count, 0);
+      std::vector<std::uint8_t> best_same(labels.count, 0);
       for (const Seam& s : seams)
-        for (auto [f, g] : {std::pair{s.a, s.b}, std::pair{s.b, s.a}})
-          if (s.vertices > best_seam[f]) best_seam[f] = s.vertices, best[f] = g;
+        for (auto [f, g] : {std::pair{s.a, s.b}, std::pair{s.b, s.a}}) {
+          const bool same = forest.fracture(f) == forest.fracture(g);
+          if (std::pair{same, s.vertices} > std::pair{best_same[f] != 0, best_seam[f]})
+            best_seam[f] = s.vertices, best[f] = g, best_same[f] = same;
+        }
       const float limit = static_cast<float>(params.splinter_share * static_cast<double>(total_vertices));
       std::vector<std::pair<float, std::uint32_t>> splinters;  // smallest first
       for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f)

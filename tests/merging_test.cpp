@@ -191,5 +191,27 @@ TEST(Merging, SplinterJoinsItsLongestSeamNeighbourAndTakesItsType) {
   EXPECT_EQ(merge(g, labels, {0, 1}, rough, {.splinter_share = 0.03}).labels.count, 2);
 }
 
+TEST(Merging, SplinterJoinsANeighbourOfItsOwnTypeFirst) {
+  // Flat 21×11 grid. C = columns 9..11 × rows 3..7 (15 vertices, fracture),
+  // B = columns 12..20 × rows 4..6 (27, fracture), A = the rest (original).
+  // C's seam with A runs round three sides, with B along rows 4..6 only,
+  // yet C keeps its type and joins B. Rule a is off here (C and B are
+  // coplanar and would merge by it first); splinter_share 0.1 → limit 23.1
+  // vertices: C is a splinter, B is not.
+  const auto g = test::grid(20, 10);
+  const FaceLabels labels = g.labels([](int i, int j) {
+    if (i >= 9 && i <= 11 && j >= 3 && j <= 7) return 1;
+    if (i >= 12 && j >= 4 && j <= 6) return 2;
+    return 0;
+  });
+  const auto rough = by_column(g, [](int) { return true; });
+  const MergeResult r =
+      merge(g, labels, {0, 1, 1}, rough, {.splinter_share = 0.1, .similar_normals = false});
+  ASSERT_EQ(r.labels.count, 2);
+  EXPECT_EQ(r.splinter_merges, 1u);
+  for (std::uint32_t v = 0; v < g.size(); ++v)
+    EXPECT_EQ(r.fracture[r.labels.face_of_vertex[v]], labels.face_of_vertex[v] != 0 ? 1 : 0) << "vertex " << v;
+}
+
 }  // namespace
 }  // namespace sherd

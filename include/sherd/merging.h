@@ -29,9 +29,10 @@ struct MergingParams {
   /// in the paper). Default chosen by the quality sweep (bench/README.md).
   double rho = 0.3;
   /// Beyond the paper: after rules a–c, a face smaller than this share of
-  /// the mesh's vertices joins the neighbour it shares the longest seam
-  /// with, taking its type (0 = off). Default chosen by the quality sweep
-  /// (bench/README.md).
+  /// the mesh's vertices joins the neighbour of its own type it shares the
+  /// longest seam with, or, with none of its type, the longest-seam
+  /// neighbour, taking its type (0 = off). Default chosen by the quality
+  /// sweep (bench/README.md).
   double splinter_share = 0.005;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off
