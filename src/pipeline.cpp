@@ -188,6 +188,12 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   if (p.mesh.vertex_count() < 100)
     r.warnings.push_back(fmt::format("tiny mesh ({} vertices): faces and roughness are unreliable", p.mesh.vertex_count()));
   if (r.labels.count == 1) r.warnings.push_back("the whole mesh is one face");
+  const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
+  if (judged.weak)
+    r.warnings.push_back(fmt::format(
+        "weak roughness split (separability {:.2f} < {:.2f}): face types may be unreliable; "
+        "fit the threshold on labelled fragments with sherd calibrate",
+        judged.separability, weak_separability));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
   return r;

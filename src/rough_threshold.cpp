@@ -51,6 +51,7 @@ RoughThreshold choose_rough_threshold(std::span<const float> roughness, const Ro
   result.otsu = std::pow(10.0, low + (best_bin + 1) * width);
   result.separability = variance > 0 && best > 0 ? best / variance : 0;
   result.value = std::clamp(result.otsu, params.minimum, params.maximum);
+  result.weak = result.value == result.otsu && result.separability < weak_separability;
   return result;
 }
 

@@ -26,6 +26,24 @@ std::vector<float> log_normal(float centre, std::size_t count, unsigned seed) {
   return e;
 }
 
+TEST(RoughThreshold, UnimodalSampleGivesAWeakSplit) {
+  // One log-normal population around 1e-3 (within the clamp [1e-4, 1e-2]):
+  // Otsu cuts it near its middle, and the between-class share of a normal
+  // cut at its mean is 2/π ≈ 0.64 — under the weak mark. Two modes two
+  // decades apart are far above it (see below), and a sample whose split
+  // is clamped is never called weak: it is the no-fracture case.
+  const auto e = log_normal(1e-3f, 1000, 3);
+  const RoughThresholdParams clamp{.fixed = {}, .log_floor = 1e-6, .minimum = 1e-4, .maximum = 1e-2};
+  const RoughThreshold t = choose_rough_threshold(e, clamp);
+  EXPECT_NEAR(t.separability, 2 / std::numbers::pi, 0.05);
+  EXPECT_TRUE(t.weak);
+  EXPECT_FALSE(choose_rough_threshold(e, {.fixed = {}, .log_floor = 1e-6, .minimum = 5e-3, .maximum = 1e-2}).weak);
+  auto two = e;
+  const auto rough = log_normal(1e-1f, 1000, 4);
+  two.insert(two.end(), rough.begin(), rough.end());
+  EXPECT_FALSE(choose_rough_threshold(two, {.fixed = {}, .log_floor = 1e-6, .minimum = 1e-4, .maximum = 1}).weak);
+}
+
 TEST(RoughThreshold, BimodalSampleIsSplitBetweenTheModes) {
   // Half around 1e-3 (all below 2e-3), half around 1e-1 (all above 5e-2).
   // Otsu's threshold falls in the gap between them (every cut in the gap

@@ -32,7 +32,16 @@ struct RoughThreshold {
   bool automatic = false;  ///< chosen by Otsu, not given
   double otsu = 0;         ///< Otsu's threshold before clamping (automatic only)
   double separability = 0; ///< between-class / total variance of log e, 0..1
+  /// Automatic, inside the clamp, and separability under weak_separability:
+  /// the sample has no clear two populations, so the split, and the face
+  /// types that follow from it, are uncertain.
+  bool weak = false;
 };
+
+/// Separability below which an automatic split inside the clamp is weak.
+/// Every synthetic fragment of the benchmark sits at 0.79 or above; real
+/// carved scans (venus, head, cake of bench/README.md) at 0.62–0.72.
+inline constexpr double weak_separability = 0.75;
 
 /// ϖ for this mesh from a sample of roughness values, each counted with its
 /// weight (empty: weight 1). The pipeline passes one value per face — its

@@ -56,7 +56,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                 {"automatic", t.automatic},
                 {"method", t.automatic ? fmt::format("otsu on log10 {} of the faces, clamped", measure) : "given"},
                 {"otsu", t.otsu},
-                {"separability", t.separability}};
+                {"separability", t.separability},
+                {"weak", t.weak}};
   };
   report["roughness_threshold"] = threshold_report(r.threshold, "e_kr");
   if (r.fit_threshold) report["fit_threshold"] = threshold_report(*r.fit_threshold, "fit residual");
