@@ -65,4 +65,27 @@ std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& nei
   return distance;
 }
 
+std::vector<std::uint8_t> split_faces(const FaceLabels& labels, const Csr& neighbours,
+                                      std::span<const std::uint8_t> only) {
+  const std::vector<std::int32_t>& face = labels.face_of_vertex;
+  std::vector<std::uint8_t> regions(static_cast<std::size_t>(labels.count), 0);  // 0, 1, 2 = two or more
+  std::vector<std::uint8_t> seen(face.size(), 0);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t v = 0; v < face.size(); ++v) {
+    const std::int32_t f = face[v];
+    if (f < 0 || seen[v] || regions[f] == 2 || (!only.empty() && !only[f])) continue;
+    if (++regions[f] == 2) continue;  // a second region: split, no need to walk on
+    seen[v] = 1;
+    stack.assign(1, v);
+    while (!stack.empty()) {
+      const std::uint32_t w = stack.back();
+      stack.pop_back();
+      for (std::uint32_t u : neighbours[w])
+        if (!seen[u] && face[u] == f) seen[u] = 1, stack.push_back(u);
+    }
+  }
+  for (std::uint8_t& r : regions) r = r == 2;
+  return regions;
+}
+
 }  // namespace sherd

@@ -99,6 +99,7 @@ void validate(const SegmentParams& p) {
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
+  require(p.seams.rings >= -1 && p.seams.rings <= 255, "seam refinement rings must be in -1..255");
 }
 
 PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
@@ -168,6 +169,9 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   r.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
     return merge_faces(grown, types, p.normals, p.neighbours, r.rough, params.merging);
+  });
+  r.seam_vertices_moved = timed(t, "seams", [&] {
+    return refine_seams(merged.labels, merged.fracture, p.normals, p.neighbours, params.seams);
   });
   r.labels = std::move(merged.labels);
   r.fracture = std::move(merged.fracture);

@@ -5,6 +5,7 @@
 #include "sherd/mesh.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace sherd {
@@ -30,5 +31,11 @@ void compact_labels(FaceLabels& labels);
 /// walking inside its own face, capped at `cap` (0 for a vertex with a
 /// neighbour in another face).
 [[nodiscard]] std::vector<std::uint8_t> seam_distance(const FaceLabels& labels, const Csr& neighbours, int cap);
+
+/// Per face, 1 where its vertices form more than one connected region
+/// (faces are meant to be one region each). Only faces marked in `only`
+/// are walked when it is given (others read 0).
+[[nodiscard]] std::vector<std::uint8_t> split_faces(const FaceLabels& labels, const Csr& neighbours,
+                                                    std::span<const std::uint8_t> only = {});
 
 }  // namespace sherd

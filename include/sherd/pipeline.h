@@ -16,6 +16,7 @@
 #include "sherd/region_growing.h"
 #include "sherd/rough_threshold.h"
 #include "sherd/roughness.h"
+#include "sherd/seam_refinement.h"
 #include "sherd/smoothing.h"
 #include "sherd/thin_faces.h"
 #include "sherd/vertex_order.h"
@@ -43,6 +44,7 @@ struct SegmentParams {
   RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 1.5e-4, .maximum = 0.01};
   FaceTypeParams face_types;
   MergingParams merging;
+  SeamRefinementParams seams;
 };
 
 /// Wall-clock seconds per stage, in the order they ran.
@@ -87,6 +89,7 @@ struct SegmentResult {
   std::size_t edge_strips_dissolved = 0;
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
+  std::size_t seam_vertices_moved = 0;     ///< by seam refinement
   std::vector<std::string> warnings;
   StageTimings timings;
 };

@@ -90,7 +90,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"similar_merges", r.similar_merges},
                        {"enclosed_merges", r.enclosed_merges},
                        {"cylinder_merges", r.cylinder_merges},
-                       {"splinter_merges", r.splinter_merges}};
+                       {"splinter_merges", r.splinter_merges},
+                       {"seam_vertices_moved", r.seam_vertices_moved}};
   json faces = json::array();
   for (const auto& f : r.faces)
     faces.push_back({{"id", f.id},

@@ -1,0 +1,120 @@
+#include "sherd/seam_refinement.h"
+
+#include "sherd/normals.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace sherd {
+
+std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture,
+                         std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                         const SeamRefinementParams& params) {
+  if (params.rings < 0 || labels.count < 2) return 0;
+  constexpr std::uint8_t nearest_band = 2, farthest_band = 4, unreached = 255;
+  const std::size_t n = labels.face_of_vertex.size();
+  std::vector<std::int32_t>& face = labels.face_of_vertex;
+  const auto other_type = [&](std::int32_t f, std::int32_t g) { return g >= 0 && g != f && fracture[g] != fracture[f]; };
+
+  // Rings from the original–fracture seams inside each face, each vertex
+  // carrying the face across the seam it was reached from.
+  std::vector<std::uint8_t> depth(n, unreached);
+  std::vector<std::int32_t> across(n, -1);
+  std::vector<std::uint32_t> frontier, next;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (face[v] < 0) continue;
+    for (std::uint32_t u : neighbours[v])
+      if (other_type(face[v], face[u])) {
+        depth[v] = 0, across[v] = face[u];
+        frontier.push_back(v);
+        break;
+      }
+  }
+  if (frontier.empty()) return 0;
+  std::vector<std::vector<std::uint32_t>> ring_members{frontier};
+  for (std::uint8_t d = 1; d <= farthest_band && !frontier.empty(); ++d) {
+    next.clear();
+    for (std::uint32_t v : frontier)
+      for (std::uint32_t u : neighbours[v])
+        if (depth[u] == unreached && face[u] == face[v]) depth[u] = d, across[u] = across[v], next.push_back(u);
+    frontier.swap(next);
+    ring_members.push_back(frontier);
+  }
+
+  // Band normal per (face, face across).
+  const auto key = [](std::int32_t f, std::int32_t g) {
+    return (std::uint64_t(std::uint32_t(f)) << 32) | std::uint32_t(g);
+  };
+  std::unordered_map<std::uint64_t, Vec3> band;
+  for (std::uint8_t d = nearest_band; d <= farthest_band && d < ring_members.size(); ++d)
+    for (std::uint32_t v : ring_members[d]) {
+      auto [it, inserted] = band.try_emplace(key(face[v], across[v]), Vec3::Zero());
+      it->second += vertex_normals[v];
+    }
+
+  // Ring by ring: a vertex goes across when the far band fits its normal
+  // better, and only next to a vertex already on that side.
+  std::vector<std::pair<std::uint32_t, std::int32_t>> moves, ring_moves;
+  for (int d = 0; d <= params.rings && d < static_cast<int>(ring_members.size()); ++d) {
+    ring_moves.clear();
+    for (std::uint32_t v : ring_members[d]) {
+      const std::int32_t f = face[v], g = across[v];
+      const auto own = band.find(key(f, g)), other = band.find(key(g, f));
+      if (own == band.end() || other == band.end()) continue;
+      bool touches = false;
+      for (std::uint32_t u : neighbours[v]) touches = touches || face[u] == g;
+      if (touches && angle_degrees(vertex_normals[v], other->second.normalized()) <
+                         angle_degrees(vertex_normals[v], own->second.normalized()))
+        ring_moves.emplace_back(v, f);
+    }
+    for (auto& [v, from] : ring_moves) {
+      face[v] = across[v];
+      moves.emplace_back(v, from);
+    }
+  }
+  // Undo a move that left a vertex with no neighbour on its new side; then,
+  // while a face the moves touched is no longer one region, undo every
+  // move into or out of it (with all undone the faces are as merging left
+  // them).
+  std::size_t moved = 0;
+  for (auto& [v, from] : moves) {
+    bool joined = false;
+    for (std::uint32_t u : neighbours[v]) joined = joined || face[u] == face[v];
+    if (joined) ++moved;
+    else face[v] = from, from = -1;
+  }
+  std::erase_if(moves, [](const auto& move) { return move.second < 0; });
+  std::vector<std::uint8_t> touched(labels.count, 0);
+  while (moved > 0) {
+    std::fill(touched.begin(), touched.end(), 0);
+    for (auto [v, from] : moves) touched[from] = touched[face[v]] = 1;
+    const std::vector<std::uint8_t> split = split_faces(labels, neighbours, touched);
+    const std::size_t before = moves.size();
+    std::erase_if(moves, [&](const auto& move) {
+      auto [v, from] = move;
+      if (!split[from] && !split[face[v]]) return false;
+      face[v] = from;
+      return true;
+    });
+    if (moves.size() == before) break;
+    moved = moves.size();
+  }
+  if (moved == 0) return 0;
+
+  // Faces emptied by the moves go; types follow the renumbering.
+  std::vector<std::uint8_t> used(labels.count, 0);
+  for (std::int32_t f : face)
+    if (f >= 0) used[f] = 1;
+  if (std::find(used.begin(), used.end(), 0) != used.end()) {
+    std::vector<std::uint8_t> type_of_vertex(n, 0);
+    for (std::size_t v = 0; v < n; ++v)
+      if (face[v] >= 0) type_of_vertex[v] = fracture[face[v]];
+    compact_labels(labels);
+    fracture.assign(labels.count, 0);
+    for (std::size_t v = 0; v < n; ++v)
+      if (face[v] >= 0) fracture[face[v]] = type_of_vertex[v];
+  }
+  return moved;
+}
+
+}  // namespace sherd
