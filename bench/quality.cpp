@@ -53,6 +53,7 @@ std::vector<Config> configurations() {
     p.threshold.minimum = 0.0015;  // the floor the sweep chose when e_kr judged faces (session 1)
   });
   with("seams counted (seam_rings=0)", [](SegmentParams& p) { p.face_types.seam_rings = 0; });
+  with("no seam refinement", [](SegmentParams& p) { p.seams.rings = -1; });
   return c;
 }
 
