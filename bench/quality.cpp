@@ -54,6 +54,7 @@ std::vector<Config> configurations() {
   });
   with("seams counted (seam_rings=0)", [](SegmentParams& p) { p.face_types.seam_rings = 0; });
   with("no seam refinement", [](SegmentParams& p) { p.seams.rings = -1; });
+  with("no rough patches", [](SegmentParams& p) { p.patches.min_share = 0; });
   return c;
 }
 
@@ -111,6 +112,9 @@ std::vector<CalibrationAxis> sweep_axes() {
   axes.push_back({"fit_threshold_min", {1e-4, 2e-4, 3e-4, 4e-4, 6e-4}});
   axes.push_back({"fit_threshold_max", {0.002, 0.005, 0.01, 0.03}});
   axes.push_back({"fit_floor", {3e-6, 1e-5, 3e-5, 1e-4}});
+  axes.push_back({"seam_refinement_rings", {-1, 0, 1, 2}});
+  axes.push_back({"rough_patch_factor", {1.5, 2, 3, 5}});
+  axes.push_back({"rough_patch_share", {0, 0.005, 0.01, 0.02}});
   return axes;
 }
 

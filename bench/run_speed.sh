@@ -14,7 +14,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_BUILD_BENCH=O
 cmake --build "$build" --target sherd_cli sherd_bench_fragment >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-echo "| vertices | read | vertex order | adjacency | smoothing | normals | seeds | roughness | growing+noise+thin | types+strips+merging+seams | edges | write | total wall | peak RSS | bytes/vertex |"
+echo "| vertices | read | vertex order | adjacency | smoothing | normals | seeds | roughness | growing+noise+thin | types+patches+strips+merging+seams | edges | write | total wall | peak RSS | bytes/vertex |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in "${sizes[@]}"; do
   "$build/sherd_bench_fragment" "$n" "$work/frag$n.ply" >/dev/null
@@ -31,7 +31,7 @@ wall, rss = float(sys.argv[2]), int(sys.argv[3]) * 1024
 ms = lambda *k: f"{1000 * sum(t.get(x, 0) for x in k):.0f} ms"
 print(f"| {n:,} | {ms('read')} | {ms('vertex_order')} | {ms('adjacency')} | {ms('smoothing')} | {ms('normals')} | {ms('seed_order')} | "
       f"{ms('roughness')} | {ms('region_growing', 'noise_faces', 'thin_faces')} | "
-      f"{ms('threshold', 'face_types', 'edge_strips', 'merging', 'seams')} | {ms('edges')} | {ms('write')} | {wall:.2f} s | "
+      f"{ms('threshold', 'face_types', 'rough_patches', 'edge_strips', 'merging', 'seams')} | {ms('edges')} | {ms('write')} | {wall:.2f} s | "
       f"{rss / 2**20:.0f} MiB | {rss / n:.0f} |")
 PY
 done

@@ -5,7 +5,10 @@
 
 namespace sherd {
 
-void compact_labels(FaceLabels& labels) {
+namespace {
+
+/// compact_labels's renumbering: new id per old id, −1 for an empty face.
+std::vector<std::int32_t> renumber_faces(FaceLabels& labels) {
   std::int32_t largest = -1;
   for (std::int32_t f : labels.face_of_vertex) largest = std::max(largest, f);
   std::vector<std::int32_t> renumber(static_cast<std::size_t>(largest + 1), -1);
@@ -16,6 +19,19 @@ void compact_labels(FaceLabels& labels) {
     f = renumber[f];
   }
   labels.count = next;
+  return renumber;
+}
+
+}  // namespace
+
+void compact_labels(FaceLabels& labels) { renumber_faces(labels); }
+
+void compact_labels(FaceLabels& labels, std::vector<std::uint8_t>& per_face) {
+  const std::vector<std::int32_t> renumber = renumber_faces(labels);
+  std::vector<std::uint8_t> kept(static_cast<std::size_t>(labels.count), 0);
+  for (std::size_t old = 0; old < renumber.size() && old < per_face.size(); ++old)
+    if (renumber[old] >= 0) kept[renumber[old]] = per_face[old];
+  per_face = std::move(kept);
 }
 
 Csr face_vertices(const FaceLabels& labels) {

@@ -99,6 +99,8 @@ void validate(const SegmentParams& p) {
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
+  require(p.patches.factor >= 1, "rough patch factor must be at least 1");
+  require(p.patches.min_share >= 0 && p.patches.min_share <= 1, "rough patch share must be in [0, 1]");
   require(p.seams.rings >= -1 && p.seams.rings <= 255, "seam refinement rings must be in -1..255");
 }
 
@@ -163,6 +165,13 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
     return classify_faces(grown, interior,
                           r.fit_threshold ? rough_points(p.fit_residual, r.fit_threshold->value) : r.rough,
                           params.face_types.tau);
+  });
+  // Skipped when the split is weak: the patches would be as uncertain.
+  r.rough_patches_split = timed(t, "rough_patches", [&] {
+    const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
+    if (judged.weak) return std::size_t{0};
+    return split_rough_patches(grown, types, interior, r.fit_threshold ? p.fit_residual : p.roughness, judged.value,
+                               p.neighbours, params.face_types.seam_rings, params.patches);
   });
   r.edge_strips_dissolved =
       timed(t, "edge_strips", [&] { return dissolve_edge_strips(grown, types, p.normals, p.neighbours, params.thin); });

@@ -102,18 +102,7 @@ std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture
   if (moved == 0) return 0;
 
   // Faces emptied by the moves go; types follow the renumbering.
-  std::vector<std::uint8_t> used(labels.count, 0);
-  for (std::int32_t f : face)
-    if (f >= 0) used[f] = 1;
-  if (std::find(used.begin(), used.end(), 0) != used.end()) {
-    std::vector<std::uint8_t> type_of_vertex(n, 0);
-    for (std::size_t v = 0; v < n; ++v)
-      if (face[v] >= 0) type_of_vertex[v] = fracture[face[v]];
-    compact_labels(labels);
-    fracture.assign(labels.count, 0);
-    for (std::size_t v = 0; v < n; ++v)
-      if (face[v] >= 0) fracture[face[v]] = type_of_vertex[v];
-  }
+  compact_labels(labels, fracture);
   return moved;
 }
 

@@ -20,6 +20,9 @@ struct FaceLabels {
 /// that results do not depend on the history of merges.
 void compact_labels(FaceLabels& labels);
 
+/// compact_labels, with a per-face value (a face's type) following its face.
+void compact_labels(FaceLabels& labels, std::vector<std::uint8_t>& per_face);
+
 /// The vertices of every face, as CSR rows in ascending vertex order.
 [[nodiscard]] Csr face_vertices(const FaceLabels& labels);
 

@@ -15,6 +15,7 @@
 #include "sherd/noise_faces.h"
 #include "sherd/region_growing.h"
 #include "sherd/rough_threshold.h"
+#include "sherd/rough_patches.h"
 #include "sherd/roughness.h"
 #include "sherd/seam_refinement.h"
 #include "sherd/smoothing.h"
@@ -43,6 +44,7 @@ struct SegmentParams {
   /// (bench/README.md); flat noisy scans sit below 1e-4, breaks near 1e-3.
   RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 1.5e-4, .maximum = 0.01};
   FaceTypeParams face_types;
+  RoughPatchParams patches;
   MergingParams merging;
   SeamRefinementParams seams;
 };
@@ -86,6 +88,7 @@ struct SegmentResult {
   std::int32_t grown_faces = 0;            ///< after region growing
   std::size_t noise_faces_merged = 0;
   std::size_t thin_faces_dissolved = 0;
+  std::size_t rough_patches_split = 0;
   std::size_t edge_strips_dissolved = 0;
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;

@@ -85,6 +85,7 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"grown_faces", r.grown_faces},
                        {"noise_faces_merged", r.noise_faces_merged},
                        {"thin_faces_dissolved", r.thin_faces_dissolved},
+                       {"rough_patches_split", r.rough_patches_split},
                        {"edge_strips_dissolved", r.edge_strips_dissolved},
                        {"faces_before_merging", r.faces_before_merging},
                        {"similar_merges", r.similar_merges},

@@ -38,6 +38,10 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("rho", p.merging.rho, "cylinder rule: smooth share of a seam above which original faces merge");
   visit("splinter_share", p.merging.splinter_share,
         "faces smaller than this share of the vertices join their longest-seam neighbour (0: off)");
+  visit("rough_patch_factor", p.patches.factor,
+        "original faces split off connected patches whose roughness exceeds this many times the threshold");
+  visit("rough_patch_share", p.patches.min_share,
+        "smallest rough patch split off an original face, as a share of the vertices (0: off)");
   visit("seam_refinement_rings", p.seams.rings,
         "rings each side of an original-fracture seam that may move to the side they continue (-1: off)");
   visit("merge_similar", p.merging.similar_normals, "merging rule a (similar normals) on/off");
