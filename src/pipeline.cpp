@@ -161,17 +161,17 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   r.roughness = p.roughness;
   r.fit_residual = p.fit_residual;
   r.rough = rough_points(p.roughness, r.threshold.value);
+  // What the faces are judged by: the fit residual and ϖ_fit when there is one.
+  const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
+  const std::span<const float> judged_roughness = r.fit_threshold ? p.fit_residual : p.roughness;
   auto types = timed(t, "face_types", [&] {
-    return classify_faces(grown, interior,
-                          r.fit_threshold ? rough_points(p.fit_residual, r.fit_threshold->value) : r.rough,
-                          params.face_types.tau);
+    return classify_faces(grown, interior, rough_points(judged_roughness, judged.value), params.face_types.tau);
   });
   // Skipped when the split is weak: the patches would be as uncertain.
   r.rough_patches_split = timed(t, "rough_patches", [&] {
-    const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
     if (judged.weak) return std::size_t{0};
-    return split_rough_patches(grown, types, interior, r.fit_threshold ? p.fit_residual : p.roughness, judged.value,
-                               p.neighbours, params.face_types.seam_rings, params.patches);
+    return split_rough_patches(grown, types, interior, judged_roughness, judged.value, p.neighbours,
+                               params.face_types.seam_rings, params.patches);
   });
   r.edge_strips_dissolved =
       timed(t, "edge_strips", [&] { return dissolve_edge_strips(grown, types, p.normals, p.neighbours, params.thin); });
@@ -201,7 +201,6 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   if (p.mesh.vertex_count() < 100)
     r.warnings.push_back(fmt::format("tiny mesh ({} vertices): faces and roughness are unreliable", p.mesh.vertex_count()));
   if (r.labels.count == 1) r.warnings.push_back("the whole mesh is one face");
-  const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
   if (judged.weak)
     r.warnings.push_back(fmt::format(
         "weak roughness split (separability {:.2f} < {:.2f}): face types may be unreliable; "

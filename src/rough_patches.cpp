@@ -40,7 +40,8 @@ std::size_t split_rough_patches(FaceLabels& labels, std::vector<std::uint8_t>& f
   std::vector<std::uint32_t> patch, frontier, next;
   std::vector<std::int32_t> split_from;  // per new patch face: the original face it came from
   for (std::uint32_t seed = 0; seed < n; ++seed) {
-    if (!core[seed] || seen[seed]) continue;
+    // A core vertex an earlier patch grew over belongs to that patch.
+    if (!core[seed] || seen[seed] || fracture[face[seed]]) continue;
     const std::int32_t from = face[seed];
     patch.assign(1, seed);
     seen[seed] = 1;

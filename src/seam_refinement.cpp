@@ -76,16 +76,15 @@ std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture
   // while a face the moves touched is no longer one region, undo every
   // move into or out of it (with all undone the faces are as merging left
   // them).
-  std::size_t moved = 0;
-  for (auto& [v, from] : moves) {
-    bool joined = false;
-    for (std::uint32_t u : neighbours[v]) joined = joined || face[u] == face[v];
-    if (joined) ++moved;
-    else face[v] = from, from = -1;
-  }
-  std::erase_if(moves, [](const auto& move) { return move.second < 0; });
+  std::erase_if(moves, [&](const auto& move) {
+    auto [v, from] = move;
+    for (std::uint32_t u : neighbours[v])
+      if (face[u] == face[v]) return false;
+    face[v] = from;
+    return true;
+  });
   std::vector<std::uint8_t> touched(labels.count, 0);
-  while (moved > 0) {
+  while (!moves.empty()) {
     std::fill(touched.begin(), touched.end(), 0);
     for (auto [v, from] : moves) touched[from] = touched[face[v]] = 1;
     const std::vector<std::uint8_t> split = split_faces(labels, neighbours, touched);
@@ -97,13 +96,12 @@ std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture
       return true;
     });
     if (moves.size() == before) break;
-    moved = moves.size();
   }
-  if (moved == 0) return 0;
+  if (moves.empty()) return 0;
 
   // Faces emptied by the moves go; types follow the renumbering.
   compact_labels(labels, fracture);
-  return moved;
+  return moves.size();
 }
 
 }  // namespace sherd

@@ -106,11 +106,11 @@ TEST(SeamRefinement, MovesThatWouldSplitAFaceAreUndone) {
     c.labels.face_of_vertex[c.g.at(i, 2)] = 0;
     if (i > 13) c.normals[c.g.at(i, 2)] = tilted(0);
   }
+  // The faces handed in are one region each (the peninsula is joined).
+  ASSERT_EQ(split_faces(c.labels, c.g.neighbours), (std::vector<std::uint8_t>{0, 0}));
   const FaceLabels before = c.labels;
   EXPECT_EQ(refine_seams(c.labels, c.fracture, c.normals, c.g.neighbours, {.rings = 1}), 0u);
   EXPECT_EQ(c.labels.face_of_vertex, before.face_of_vertex);
-  // The faces handed in were one region each: the undo restored that.
-  EXPECT_EQ(split_faces(before, c.g.neighbours), (std::vector<std::uint8_t>{0, 0}));
 }
 
 TEST(Faces, SplitFacesFindsFacesOfSeveralRegions) {
