@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build --target sherd_cli
+cmake --build build --target sherd_cli sherd_synth_cli
 rm -rf out/example
 ./build/sherd synth -o out/example/fragments --objects brick --levels abraded+noisy --count 1 --seed 1
 ./build/sherd segment out/example/fragments -o out/example/results
