@@ -210,6 +210,7 @@ INSTANTIATE_TEST_SUITE_P(Synth, SynthObjects, ::testing::ValuesIn(all_synth_obje
 
 TEST(Synth, NoiseMovesVerticesButKeepsTopologyAndLabels) {
   SynthParams p = params_for(SynthObject::pot);
+  p.reference_vertices = p.target_vertices;  // noise in ℓ of this mesh
   const SynthFragment clean = make_fragment(p);
   p.noise_amplitude = 0.2;
   const SynthFragment noisy = make_fragment(p);
@@ -233,12 +234,26 @@ TEST(Synth, AbrasionRoundsTheBrickCreases) {
     sharp = make_fragment(p);
   }
   ASSERT_TRUE(has_original_crease(sharp));
+  p.reference_vertices = p.target_vertices;  // abrasion in ℓ of this mesh
   p.abrasion_radius = 3;
   const SynthFragment round = make_fragment(p);
   EXPECT_TRUE(closed_manifold(round.mesh));
   EXPECT_GE(sharp_original_edges(sharp), 20u);
   EXPECT_LE(sharp_original_edges(round), 5u);
   EXPECT_NEAR(round.abrasion_length / round.mean_edge_length, 3.0, 0.5);
+}
+
+TEST(Synth, OneSeedIsOnePhysicalFragmentAtAnyResolution) {
+  // Abrasion and noise are lengths of the fragment, not of its mesh: four
+  // times the vertices halve ℓ but keep the rounding radius and the noise.
+  SynthParams p = params_for(SynthObject::brick);
+  p.reference_vertices = 6000;
+  p.abrasion_radius = 2;
+  const SynthFragment coarse = make_fragment(p);
+  p.target_vertices *= 4;
+  const SynthFragment fine = make_fragment(p);
+  EXPECT_NEAR(fine.mean_edge_length / coarse.mean_edge_length, 0.5, 0.06);
+  EXPECT_NEAR(fine.abrasion_length / coarse.abrasion_length, 1.0, 0.05);
 }
 
 TEST(Synth, IrregularTriangulationVariesValencesAndStaysManifold) {

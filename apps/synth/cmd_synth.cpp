@@ -7,7 +7,7 @@
 // the level, so the levels of one k are the same break, degraded
 // differently:
 //   clean          sharp creases, no noise, regular iso-surface triangulation
-//   abraded        creases rounded to --abrasion mean edge lengths
+//   abraded        creases rounded to --abrasion mean edge lengths (at --reference-vertices)
 //   noisy          --noise scanner noise and an irregular triangulation (the
 //                  two come together in scans)
 //   abraded+noisy  both
@@ -52,6 +52,7 @@ struct Options {
   std::vector<std::string> levels{"clean", "abraded", "noisy", "abraded+noisy"};
   int count = 1;
   std::size_t vertices = 20000;
+  std::size_t reference_vertices = SynthParams{}.reference_vertices;
   std::uint64_t seed = 1;
   double abrasion = 2.5;
   double noise = 0.15;
@@ -70,6 +71,7 @@ struct Job {
 
 nlohmann::json params_json(const SynthParams& p) {
   return {{"target_vertices", p.target_vertices},
+          {"reference_vertices", p.reference_vertices},
           {"abrasion_radius", p.abrasion_radius},
           {"noise_amplitude", p.noise_amplitude},
           {"irregular", p.irregular},
@@ -122,6 +124,7 @@ std::vector<Job> plan(const Options& o) {
         SynthParams p;
         p.object = *object;
         p.target_vertices = o.vertices;
+        p.reference_vertices = o.reference_vertices;
         // Distinct per (seed, object, k); the same for every level.
         p.seed =
             (o.seed * 8 + static_cast<std::uint64_t>(*object)) * 1'000'003 + static_cast<std::uint64_t>(k);
@@ -165,7 +168,7 @@ void run(const Options& o) {
       {"generator", "sherd synth"},
       {"units",
        "object units (each object about 1 across); abrasion_radius and noise_amplitude in mean "
-       "edge lengths of the file's mesh before noise"},
+       "edge lengths of the fragment meshed at reference_vertices (before noise)"},
       {"seed", o.seed},
       {"levels", levels},
       {"fragments", entries}};
@@ -196,14 +199,20 @@ void add_synth_command(CLI::App& app) {
   sub->add_option("--vertices", options->vertices, "Target vertices per fragment (within about 10%)")
       ->check(CLI::Range(2000, 20'000'000))
       ->capture_default_str();
+  sub->add_option("--reference-vertices", options->reference_vertices,
+                  "--abrasion and --noise are in mean edge lengths of the fragment meshed at this many "
+                  "vertices, so a seed is the same physical fragment at any --vertices (give the same "
+                  "value as --vertices for lengths that follow the mesh)")
+      ->check(CLI::Range(100, 20'000'000))
+      ->capture_default_str();
   sub->add_option("--seed", options->seed, "Base seed; same seed, same files")->capture_default_str();
   sub->add_option("--abrasion", options->abrasion,
-                  "Abrasion radius of the abraded levels, in mean edge lengths")
+                  "Abrasion radius of the abraded levels, in mean edge lengths at --reference-vertices")
       ->check(CLI::Range(0.0, 20.0))
       ->capture_default_str();
   sub->add_option("--noise", options->noise,
                   "Scanner noise of the noisy levels (std. dev. along the normal), "
-                  "in mean edge lengths")
+                  "in mean edge lengths at --reference-vertices")
       ->check(CLI::Range(0.0, 5.0))
       ->capture_default_str();
   sub->add_flag("--irregular", options->irregular,

@@ -14,9 +14,11 @@
 // openvdb::tools::volumeToMesh, so the mesh is closed and manifold.
 //
 // Lengths of the objects are in object units: each object is about 1 across
-// its largest dimension. Lengths that matter to the segmenter (abrasion,
-// noise) are in multiples of the mean edge length ℓ of the output mesh, as
-// every length of SPEC is.
+// its largest dimension. Abrasion and noise are given in multiples of the
+// mean edge length the fragment has when meshed at `reference_vertices`
+// (20k by default), so that one seed is one physical fragment at any
+// `target_vertices`: a finer mesh samples the same rounding and the same
+// noise more densely, as a finer scan of the same sherd would.
 #pragma once
 
 #include "sherd/mesh.h"
@@ -60,14 +62,19 @@ struct SynthParams {
   std::size_t target_vertices = 20000;
   /// Seed of every random choice (sites, relief, noise). Default 1.
   std::uint64_t seed = 1;
-  /// Radius of the rounding of convex creases, in multiples of ℓ of the
-  /// output mesh; 0 keeps creases sharp. Capped at half the object's
+  /// Resolution the lengths below refer to: ℓ_ref, the mean edge length of
+  /// this fragment meshed at this many vertices (ℓ·√(n/reference), n the
+  /// output's vertex count). Equal to target_vertices, the lengths follow
+  /// the output mesh. Default 20000, the resolution sherd was tuned at.
+  std::size_t reference_vertices = 20000;
+  /// Radius of the rounding of convex creases, in multiples of ℓ_ref; 0
+  /// keeps creases sharp. Capped at half the object's
   /// thinnest wall (a rim rounds to a half-round, no further); the radius
   /// used is SynthFragment::abrasion_length. Default 0 (the CLI's abraded
   /// level uses 2.5).
   double abrasion_radius = 0.0;
   /// Standard deviation of the Gaussian scanner noise, displacement along the
-  /// vertex normal, in multiples of ℓ; 0 is clean. Default 0 (the CLI's noisy
+  /// vertex normal, in multiples of ℓ_ref; 0 is clean. Default 0 (the CLI's noisy
   /// level uses 0.15).
   double noise_amplitude = 0.0;
   /// Irregular triangulation: each vertex jitters tangentially by up to a

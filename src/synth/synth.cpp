@@ -732,6 +732,8 @@ void validate(const SynthParams& p) {
   const auto fail = [](const std::string& what) { throw InvalidParams("synth: " + what); };
   if (p.target_vertices < 2000 || p.target_vertices > 20'000'000)
     fail(fmt::format("target vertices {} outside [2000, 20000000]", p.target_vertices));
+  if (p.reference_vertices < 100 || p.reference_vertices > 20'000'000)
+    fail(fmt::format("reference vertices {} outside [100, 20000000]", p.reference_vertices));
   if (p.sites < 2 || p.sites > 64) fail(fmt::format("sites {} outside [2, 64]", p.sites));
   if (!(p.abrasion_radius >= 0 && p.abrasion_radius <= 20))
     fail(fmt::format("abrasion radius {} outside [0, 20] mean edge lengths", p.abrasion_radius));
@@ -857,9 +859,12 @@ SynthFragment make_fragment(const SynthParams& params) {
   const auto target = static_cast<double>(params.target_vertices);
   double voxel = std::sqrt(1.5 * area * growth / (target / 2));
   double ell_per_voxel = 1.0;
+  // ℓ_ref / ℓ: edge length scales as 1/√vertices on the same surface.
+  const double reference_scale = std::sqrt(target / static_cast<double>(params.reference_vertices));
   Pass pass;
   for (int k = 0; k < 3; ++k) {
-    const double r = std::min(params.abrasion_radius * ell_per_voxel * voxel, solid.thinnest_wall() / 2);
+    const double r = std::min(params.abrasion_radius * reference_scale * ell_per_voxel * voxel,
+                              solid.thinnest_wall() / 2);
     pass = mesh_pass(fragment, rotation, *found, voxel, r, params);
     if (pass.mesh.vertex_count() == 0)
       throw InvalidParams(
@@ -882,7 +887,7 @@ SynthFragment make_fragment(const SynthParams& params) {
   if (params.noise_amplitude > 0) {
     std::mt19937_64 noise = make_stream(params.seed, Stream::noise);
     const std::vector<Vec3d> normals = vertex_normals_of(out.mesh);
-    const double sigma = params.noise_amplitude * pass.ell;
+    const double sigma = params.noise_amplitude * reference_scale * pass.ell;
     for (std::size_t v = 0; v < out.mesh.vertex_count(); ++v)
       out.mesh.positions[v] += (sigma * gaussian(noise) * normals[v]).cast<float>();
   }
