@@ -100,7 +100,7 @@ std::string run_one(const fs::path& input, const fs::path& outdir, const Segment
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const PreparedMesh prepared = prepare(loaded.mesh, params.smoothing, params.roughness);
+  const PreparedScan prepared = prepare(loaded.mesh, params);
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
   result.timings.insert(result.timings.begin(), {"read", read_seconds});

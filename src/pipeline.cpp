@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <tuple>
 
 namespace sherd {
@@ -31,7 +32,7 @@ auto timed(StageTimings& timings, const char* name, Stage&& stage) {
   }
 }
 
-/// Maps an internal-order result back to input order and numbers its faces
+/// Maps a scan result from internal to input order and numbers its faces
 /// by their smallest input vertex.
 void restore_input_order(SegmentResult& r, const VertexOrder& order) {
   r.labels.face_of_vertex = to_input_order(r.labels.face_of_vertex, order.input_vertex);
@@ -72,6 +73,39 @@ void restore_input_order(SegmentResult& r, const VertexOrder& order) {
   });
 }
 
+/// Adds each stage's time to the stage of that name in `total` (appended
+/// when new): the pieces of a scan run the same stages.
+void add_timings(StageTimings& total, const StageTimings& more) {
+  for (const auto& [name, seconds] : more) {
+    auto it = std::find_if(total.begin(), total.end(), [&](const auto& t) { return t.first == name; });
+    if (it == total.end()) total.emplace_back(name, seconds);
+    else it->second += seconds;
+  }
+}
+
+/// Connected piece of every vertex over the mesh edges (-1: no neighbour,
+/// a vertex no triangle uses), numbered by smallest vertex; returns the
+/// number of pieces.
+std::int32_t connected_pieces(const Csr& neighbours, std::vector<std::int32_t>& piece) {
+  const std::size_t n = neighbours.rows();
+  piece.assign(n, -1);
+  std::vector<std::uint32_t> stack;
+  std::int32_t count = 0;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (piece[s] >= 0 || neighbours.degree(s) == 0) continue;
+    piece[s] = count;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      for (std::uint32_t u : neighbours[v])
+        if (piece[u] < 0) piece[u] = count, stack.push_back(u);
+    }
+    ++count;
+  }
+  return count;
+}
+
 void require(bool ok, const char* what) {
   if (!ok) throw InvalidParams(what);
 }
@@ -79,6 +113,10 @@ void require(bool ok, const char* what) {
 }  // namespace
 
 void validate(const SegmentParams& p) {
+  require(p.resampling.analysis_vertices >= 1000 && p.resampling.analysis_vertices <= 10'000'000,
+          "analysis vertices must be in 1000..10000000");
+  require(p.resampling.resample_above >= 1 && p.resampling.resample_above <= 100,
+          "resample above must be in [1, 100]");
   require(p.smoothing.iterations >= 0 && p.smoothing.iterations <= 1000, "smoothing iterations must be in 0..1000");
   require(p.growing.omega >= 0 && p.growing.omega <= 1, "omega must be in [0, 1]");
   require(p.growing.beta > 0 && p.growing.beta <= 180, "beta must be in (0, 180] degrees");
@@ -104,7 +142,22 @@ void validate(const SegmentParams& p) {
   require(p.seams.rings >= -1 && p.seams.rings <= 255, "seam refinement rings must be in -1..255");
 }
 
-PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
+StageCounts& StageCounts::operator+=(const StageCounts& o) {
+  grown_faces += o.grown_faces;
+  noise_faces_merged += o.noise_faces_merged;
+  thin_faces_dissolved += o.thin_faces_dissolved;
+  rough_patches_split += o.rough_patches_split;
+  edge_strips_dissolved += o.edge_strips_dissolved;
+  faces_before_merging += o.faces_before_merging;
+  similar_merges += o.similar_merges;
+  enclosed_merges += o.enclosed_merges;
+  cylinder_merges += o.cylinder_merges;
+  splinter_merges += o.splinter_merges;
+  seam_vertices_moved += o.seam_vertices_moved;
+  return *this;
+}
+
+PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
   PreparedMesh p;
   p.smoothing = smoothing;
   p.roughness_params = roughness;
@@ -130,23 +183,15 @@ PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing, const R
   return p;
 }
 
-bool prepared_with(const PreparedMesh& p, const SegmentParams& params) {
-  return params.smoothing.iterations == p.smoothing.iterations &&
-         params.roughness.ball_radius == p.roughness_params.ball_radius &&
-         params.roughness.connected_ball == p.roughness_params.connected_ball &&
-         params.roughness.fit_residual == p.roughness_params.fit_residual;
-}
-
-SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
+FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   validate(params);
-  if (!prepared_with(p, params))
-    throw InvalidParams("segment: smoothing and roughness differ from those the mesh was prepared with");
-  SegmentResult r;
+  FaceAnalysis r;
+  StageCounts& counts = r.counts;
   auto& t = r.timings;
   FaceLabels grown = timed(t, "region_growing", [&] { return grow_regions(p.normals, p.neighbours, p.seeds, params.growing); });
-  r.grown_faces = grown.count;
-  r.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
-  r.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
+  counts.grown_faces = grown.count;
+  counts.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
+  counts.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
   // ϖ always comes from e_{k,r}: the cylinder rule needs rough points that
   // see creases. The faces are judged by the fit residual when there is one.
   const auto interior = face_interior(grown, p.neighbours, params.face_types.seam_rings);
@@ -158,9 +203,7 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
     if (params.roughness.fit_residual) r.fit_threshold = threshold_of(p.fit_residual, params.fit_threshold);
     return threshold_of(p.roughness, params.threshold);
   });
-  r.roughness = p.roughness;
-  r.fit_residual = p.fit_residual;
-  r.rough = rough_points(p.roughness, r.threshold.value);
+  std::vector<std::uint8_t> rough = rough_points(p.roughness, r.threshold.value);
   // What the faces are judged by: the fit residual and ϖ_fit when there is one.
   const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
   const std::span<const float> judged_roughness = r.fit_threshold ? p.fit_residual : p.roughness;
@@ -168,33 +211,31 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
     return classify_faces(grown, interior, rough_points(judged_roughness, judged.value), params.face_types.tau);
   });
   // Skipped when the split is weak: the patches would be as uncertain.
-  r.rough_patches_split = timed(t, "rough_patches", [&] {
+  counts.rough_patches_split = timed(t, "rough_patches", [&] {
     if (judged.weak) return std::size_t{0};
     return split_rough_patches(grown, types, interior, judged_roughness, judged.value, p.neighbours,
                                params.face_types.seam_rings, params.patches);
   });
-  r.edge_strips_dissolved =
+  counts.edge_strips_dissolved =
       timed(t, "edge_strips", [&] { return dissolve_edge_strips(grown, types, p.normals, p.neighbours, params.thin); });
-  r.faces_before_merging = grown.count;
+  counts.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
-    return merge_faces(grown, types, p.normals, p.neighbours, r.rough, params.merging);
+    return merge_faces(grown, types, p.normals, p.neighbours, rough, params.merging);
   });
-  r.seam_vertices_moved = timed(t, "seams", [&] {
+  counts.seam_vertices_moved = timed(t, "seams", [&] {
     return refine_seams(merged.labels, merged.fracture, p.normals, p.neighbours, params.seams);
   });
-  r.labels = std::move(merged.labels);
+  counts.similar_merges = merged.similar_merges;
+  counts.enclosed_merges = merged.enclosed_merges;
+  counts.cylinder_merges = merged.cylinder_merges;
+  counts.splinter_merges = merged.splinter_merges;
+  const auto& input = p.order.input_vertex;
+  r.labels.face_of_vertex = to_input_order(merged.labels.face_of_vertex, input);
+  r.labels.count = merged.labels.count;
   r.fracture = std::move(merged.fracture);
-  r.similar_merges = merged.similar_merges;
-  r.enclosed_merges = merged.enclosed_merges;
-  r.cylinder_merges = merged.cylinder_merges;
-  r.splinter_merges = merged.splinter_merges;
-  timed(t, "edges", [&] {
-    r.edge = edge_points(r.labels, p.neighbours);
-    r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
-    r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
-    r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, p.roughness, r.lines);
-    restore_input_order(r, p.order);
-  });
+  r.rough = to_input_order(rough, input);
+  r.roughness = to_input_order(p.roughness, input);
+  if (!p.fit_residual.empty()) r.fit_residual = to_input_order(p.fit_residual, input);
 
   std::size_t fracture_faces = 0;
   for (auto f : r.fracture) fracture_faces += f;
@@ -211,9 +252,154 @@ SegmentResult segment(const PreparedMesh& p, const SegmentParams& params) {
   return r;
 }
 
-SegmentResult segment(const Mesh& mesh, const SegmentParams& params) {
+PreparedScan prepare(const Mesh& mesh, const SegmentParams& params) {
   validate(params);
-  const PreparedMesh prepared = prepare(mesh, params.smoothing, params.roughness);
+  PreparedScan p;
+  p.resampling = params.resampling;
+  auto& t = p.timings;
+  timed(t, "vertex_order", [&] {
+    p.order = spatial_order(mesh);
+    p.mesh = reorder(mesh, p.order);
+  });
+  timed(t, "adjacency", [&] {
+    p.neighbours = vertex_neighbours(p.mesh);
+    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
+  });
+  std::vector<std::int32_t> piece_of_vertex;
+  const std::int32_t piece_count = connected_pieces(p.neighbours, piece_of_vertex);
+  std::vector<std::vector<std::uint32_t>> members(piece_count);
+  for (std::uint32_t v = 0; v < piece_of_vertex.size(); ++v)
+    if (piece_of_vertex[v] >= 0) members[piece_of_vertex[v]].push_back(v);
+  std::stable_sort(members.begin(), members.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  for (auto& vertices : members) {
+    if (piece_count > 1 && vertices.size() < min_piece_vertices) {
+      ++p.small_pieces;
+      continue;
+    }
+    PreparedScan::Piece piece;
+    piece.vertices = std::move(vertices);
+    // The only piece is analysed on the scan itself, unused vertices included.
+    if (piece_count == 1) {
+      piece.vertices.resize(p.mesh.vertex_count());
+      std::iota(piece.vertices.begin(), piece.vertices.end(), 0u);
+    }
+    // The piece as a mesh of its own (the scan itself when it is the only one).
+    Mesh own;
+    if (piece_count > 1) {
+      const std::int32_t id = piece_of_vertex[piece.vertices.front()];
+      std::vector<std::uint32_t> local(p.mesh.vertex_count(), 0);
+      for (std::uint32_t i = 0; i < piece.vertices.size(); ++i) local[piece.vertices[i]] = i;
+      own.positions.reserve(piece.vertices.size());
+      for (std::uint32_t v : piece.vertices) own.positions.push_back(p.mesh.positions[v]);
+      for (const Triangle& tri : p.mesh.triangles)
+        if (piece_of_vertex[tri[0]] == id) own.triangles.push_back({local[tri[0]], local[tri[1]], local[tri[2]]});
+    }
+    const Mesh& whole = piece_count > 1 ? own : p.mesh;
+    const bool resample_it = static_cast<double>(piece.vertices.size()) >
+                             params.resampling.resample_above * static_cast<double>(params.resampling.analysis_vertices);
+    if (resample_it) {
+      ResampledMesh coarse = timed(t, "resampling", [&] { return resample(whole, params.resampling.analysis_vertices); });
+      piece.cluster = std::move(coarse.cluster);
+      piece.analysis = prepare_analysis(coarse.mesh, params.smoothing, params.roughness);
+    } else {
+      piece.analysis = prepare_analysis(whole, params.smoothing, params.roughness);
+    }
+    piece.analysis_edge = piece.analysis.mean_edge;
+    add_timings(t, piece.analysis.timings);
+    p.pieces.push_back(std::move(piece));
+  }
+  return p;
+}
+
+bool prepared_with(const PreparedScan& p, const SegmentParams& params) {
+  if (params.resampling.analysis_vertices != p.resampling.analysis_vertices ||
+      params.resampling.resample_above != p.resampling.resample_above)
+    return false;
+  if (p.pieces.empty()) return true;
+  const PreparedMesh& a = p.pieces.front().analysis;
+  return params.smoothing.iterations == a.smoothing.iterations &&
+         params.roughness.ball_radius == a.roughness_params.ball_radius &&
+         params.roughness.connected_ball == a.roughness_params.connected_ball &&
+         params.roughness.fit_residual == a.roughness_params.fit_residual;
+}
+
+SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
+  validate(params);
+  if (!prepared_with(p, params))
+    throw InvalidParams("segment: resampling, smoothing and roughness differ from those the mesh was prepared with");
+  SegmentResult r;
+  const std::size_t n = p.mesh.vertex_count();
+  r.labels.face_of_vertex.assign(n, -1);
+  r.roughness.assign(n, 0.0f);
+  r.rough.assign(n, 0);
+  if (params.roughness.fit_residual) r.fit_residual.assign(n, 0.0f);
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    const PreparedScan::Piece& piece = p.pieces[k];
+    const FaceAnalysis a = analyse_faces(piece.analysis, params);
+    add_timings(r.timings, a.timings);
+    timed(r.timings, "carry_back", [&] {
+      for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
+        const std::uint32_t from = piece.cluster.empty() ? static_cast<std::uint32_t>(i) : piece.cluster[i];
+        const std::uint32_t v = piece.vertices[i];
+        if (from == no_cluster || a.labels.face_of_vertex[from] < 0) continue;
+        r.labels.face_of_vertex[v] = a.labels.face_of_vertex[from] + r.labels.count;
+        r.roughness[v] = a.roughness[from];
+        r.rough[v] = a.rough[from];
+        if (!a.fit_residual.empty()) r.fit_residual[v] = a.fit_residual[from];
+      }
+    });
+    r.labels.count += a.labels.count;
+    r.fracture.insert(r.fracture.end(), a.fracture.begin(), a.fracture.end());
+    r.counts += a.counts;
+    PieceReport report{.vertices = piece.vertices.size(),
+                       .analysis_vertices = piece.analysis.mesh.vertex_count(),
+                       .analysis_edge = piece.analysis_edge,
+                       .resampled = !piece.cluster.empty(),
+                       .faces = a.labels.count,
+                       .fracture_faces = static_cast<std::size_t>(std::count(a.fracture.begin(), a.fracture.end(), 1)),
+                       .threshold = a.threshold,
+                       .fit_threshold = a.fit_threshold};
+    if (k == 0) {
+      r.threshold = a.threshold;
+      r.fit_threshold = a.fit_threshold;
+      r.analysis_edge = piece.analysis_edge;
+    }
+    for (const std::string& w : a.warnings)
+      r.warnings.push_back(p.pieces.size() > 1 ? fmt::format("piece {} of {}: {}", k + 1, p.pieces.size(), w) : w);
+    r.pieces.push_back(std::move(report));
+  }
+  // Pieces too small to analyse: one original face each.
+  r.small_pieces = p.small_pieces;
+  if (p.small_pieces > 0) {
+    std::vector<std::int32_t> piece_of_vertex;
+    connected_pieces(p.neighbours, piece_of_vertex);
+    std::vector<std::int32_t> face_of_piece;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (piece_of_vertex[v] < 0 || r.labels.face_of_vertex[v] >= 0) continue;
+      const auto piece = static_cast<std::size_t>(piece_of_vertex[v]);
+      if (face_of_piece.size() <= piece) face_of_piece.resize(piece + 1, -1);
+      if (face_of_piece[piece] < 0) {
+        face_of_piece[piece] = r.labels.count++;
+        r.fracture.push_back(0);
+      }
+      r.labels.face_of_vertex[v] = face_of_piece[piece];
+    }
+    r.warnings.push_back(fmt::format("{} loose piece{} of under {} vertices left unsegmented (one face each)",
+                                     p.small_pieces, p.small_pieces == 1 ? "" : "s", min_piece_vertices));
+  }
+  timed(r.timings, "edges", [&] {
+    r.edge = edge_points(r.labels, p.neighbours);
+    r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
+    r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
+    r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, r.roughness, r.lines);
+    restore_input_order(r, p.order);
+  });
+  return r;
+}
+
+SegmentResult segment(const Mesh& mesh, const SegmentParams& params) {
+  const PreparedScan prepared = prepare(mesh, params);
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
   return result;

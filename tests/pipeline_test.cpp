@@ -159,9 +159,9 @@ TEST(Pipeline, ResultDoesNotDependOnInputVertexOrder) {
   EXPECT_EQ(a.lines.size(), b.lines.size());
 }
 
-TEST(Pipeline, PreparedMeshRejectsOtherSmoothing) {
+TEST(Pipeline, PreparedScanRejectsOtherSmoothing) {
   auto builder = test::box(1.0, 1.0, 1.0, 0.1);
-  const PreparedMesh prepared = prepare(builder.mesh());
+  const PreparedScan prepared = prepare(builder.mesh());
   SegmentParams params;
   params.smoothing.iterations = 5;
   EXPECT_THROW((void)segment(prepared, params), InvalidParams);

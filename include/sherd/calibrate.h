@@ -53,7 +53,7 @@ class FragmentSet {
 
  private:
   std::vector<LabelledFragment> fragments_;
-  std::vector<PreparedMesh> prepared_;
+  std::vector<PreparedScan> prepared_;
 };
 
 /// One parameter calibration may change, with its candidate values.

@@ -1,10 +1,17 @@
-// The whole method: stages 1–8 of SPEC, each a public function of its own
-// header, called in order.
+// The whole method (docs/method.md): stages 0–8, each a public function of
+// its own header, called in order.
 //
-// `prepare` computes everything that depends only on the mesh, the smoothing
-// and the ball radius (adjacency, smoothed positions, normals, seed order,
-// roughness). `segment` runs the parameter-dependent rest on a prepared mesh,
-// so parameter sweeps and calibration prepare once and segment many times.
+// A scan is split into its connected pieces, each a fragment of its own, and
+// each piece is analysed at the resolution taken from its own surface
+// (resampling.h): stages 1–7 run on that analysis mesh, the faces found are
+// carried back to every vertex of the scan, and the edge points, lines and
+// descriptors (stage 8) are found on the scan itself.
+//
+// `prepare` computes everything that depends only on the mesh and the
+// prepare-time parameters (resampling, smoothing, ball radius): adjacency,
+// pieces, analysis meshes, smoothed positions, normals, seed order,
+// roughness. `segment` runs the rest, so parameter sweeps and calibration
+// prepare once and segment many times.
 #pragma once
 
 #include "sherd/descriptors.h"
@@ -14,6 +21,7 @@
 #include "sherd/merging.h"
 #include "sherd/noise_faces.h"
 #include "sherd/region_growing.h"
+#include "sherd/resampling.h"
 #include "sherd/rough_threshold.h"
 #include "sherd/rough_patches.h"
 #include "sherd/roughness.h"
@@ -31,6 +39,7 @@ namespace sherd {
 
 /// Every parameter of the method, grouped by stage.
 struct SegmentParams {
+  ResamplingParams resampling;
   SmoothingParams smoothing;
   RegionGrowingParams growing;
   NoiseFaceParams noise;
@@ -52,8 +61,8 @@ struct SegmentParams {
 /// Wall-clock seconds per stage, in the order they ran.
 using StageTimings = std::vector<std::pair<std::string, double>>;
 
-/// The mesh with everything the parameter-dependent stages read, in the
-/// internal (Morton) vertex order; segment() returns results in input order.
+/// One analysis mesh (a piece of a scan, resampled or as it is) with
+/// everything stages 4–7 read, in the internal (Morton) vertex order.
 struct PreparedMesh {
   VertexOrder order;                 ///< internal ↔ input numbering
   Mesh mesh;                         ///< renumbered into `order`
@@ -71,20 +80,8 @@ struct PreparedMesh {
   StageTimings timings;
 };
 
-/// Everything per vertex or per triangle is in input order; face ids are
-/// numbered by their smallest input vertex.
-struct SegmentResult {
-  FaceLabels labels;                       ///< final faces per vertex
-  std::vector<std::uint8_t> fracture;      ///< per face
-  std::vector<float> roughness;            ///< per vertex: e_{k,r}
-  std::vector<float> fit_residual;         ///< per vertex, when judged by it
-  std::vector<std::uint8_t> rough;         ///< per vertex: e_{k,r} > ϖ
-  std::vector<std::uint8_t> edge;          ///< per vertex: edge point
-  std::vector<std::int32_t> triangle_face; ///< per triangle: majority face
-  std::vector<EdgeLine> lines;
-  std::vector<FaceDescriptor> faces;
-  RoughThreshold threshold;                ///< ϖ
-  std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit, when judged by it
+/// What stages 4–7 did, counted (summed over the pieces of a scan).
+struct StageCounts {
   std::int32_t grown_faces = 0;            ///< after region growing
   std::size_t noise_faces_merged = 0;
   std::size_t thin_faces_dissolved = 0;
@@ -93,22 +90,105 @@ struct SegmentResult {
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
   std::size_t seam_vertices_moved = 0;     ///< by seam refinement
+  StageCounts& operator+=(const StageCounts& other);
+};
+
+/// Stages 4–7 on one analysis mesh: its faces and their types, per vertex
+/// in the analysis mesh's own (input) order.
+struct FaceAnalysis {
+  FaceLabels labels;
+  std::vector<std::uint8_t> fracture;      ///< per face
+  std::vector<std::uint8_t> rough;         ///< per vertex: e_{k,r} > ϖ
+  std::vector<float> roughness;            ///< per vertex: e_{k,r}
+  std::vector<float> fit_residual;         ///< per vertex, when judged by it
+  RoughThreshold threshold;                ///< ϖ
+  std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit, when judged by it
+  StageCounts counts;
   std::vector<std::string> warnings;
   StageTimings timings;
 };
 
-/// Stages 0–3 and 6 (adjacency, smoothing, normals, seed order, roughness),
-/// on a copy of `mesh` in internal order.
-[[nodiscard]] PreparedMesh prepare(const Mesh& mesh, const SmoothingParams& smoothing = {},
-                                   const RoughnessParams& roughness = {});
+/// The connected pieces of a scan (each a fragment) with their analysis
+/// meshes, and the scan's own adjacency for stage 8; the scan in the
+/// internal (Morton) vertex order.
+struct PreparedScan {
+  struct Piece {
+    std::vector<std::uint32_t> vertices;  ///< its scan vertices (internal ids), ascending
+    /// Per vertex of the piece (in `vertices` order): its analysis vertex.
+    /// Empty when the piece is analysed as it is.
+    std::vector<std::uint32_t> cluster;
+    double analysis_edge = 0;             ///< h: mean edge length of the analysis mesh, mesh units
+    PreparedMesh analysis;
+  };
+  VertexOrder order;
+  Mesh mesh;                              ///< renumbered into `order`
+  Csr neighbours;
+  Csr triangles_of_vertex;
+  double mean_edge = 0;                   ///< ℓ of the scan
+  ResamplingParams resampling;            ///< what the pieces were made with
+  std::vector<Piece> pieces;              ///< largest first
+  std::size_t small_pieces = 0;           ///< pieces too small to analyse: one face each
+  StageTimings timings;
+};
 
-/// Whether `prepared` was made with `params.smoothing` and `params.roughness`.
-[[nodiscard]] bool prepared_with(const PreparedMesh& prepared, const SegmentParams& params);
+/// What the report says about one analysed piece.
+struct PieceReport {
+  std::size_t vertices = 0;
+  std::size_t analysis_vertices = 0;
+  double analysis_edge = 0;               ///< h, mesh units
+  bool resampled = false;
+  std::int32_t faces = 0;
+  std::size_t fracture_faces = 0;
+  RoughThreshold threshold;
+  std::optional<RoughThreshold> fit_threshold;
+};
 
-/// Stages 4–8 on a prepared mesh. `params.smoothing` and `params.roughness`
-/// must be those `prepared` was made with.
-/// \throw InvalidParams when they are not, or a parameter is out of range.
-[[nodiscard]] SegmentResult segment(const PreparedMesh& prepared, const SegmentParams& params = {});
+/// Everything per vertex or per triangle is in input order; face ids are
+/// numbered by their smallest input vertex.
+struct SegmentResult {
+  FaceLabels labels;                       ///< final faces per vertex
+  std::vector<std::uint8_t> fracture;      ///< per face
+  std::vector<float> roughness;            ///< per vertex: e_{k,r} (of its analysis vertex)
+  std::vector<float> fit_residual;         ///< per vertex, when judged by it
+  std::vector<std::uint8_t> rough;         ///< per vertex: e_{k,r} > ϖ
+  std::vector<std::uint8_t> edge;          ///< per vertex: edge point
+  std::vector<std::int32_t> triangle_face; ///< per triangle: majority face
+  std::vector<EdgeLine> lines;
+  std::vector<FaceDescriptor> faces;
+  RoughThreshold threshold;                ///< ϖ of the largest piece
+  std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit of the largest piece, when judged by it
+  double analysis_edge = 0;                ///< h of the largest piece, mesh units
+  std::vector<PieceReport> pieces;         ///< the analysed pieces, largest first
+  std::size_t small_pieces = 0;            ///< pieces too small to analyse
+  StageCounts counts;
+  std::vector<std::string> warnings;
+  StageTimings timings;
+};
+
+/// Pieces with fewer vertices than this (when a scan has several) are not
+/// analysed: each becomes one original face (loose scanner debris).
+inline constexpr std::size_t min_piece_vertices = 100;
+
+/// Stages 1–3 and 6 (adjacency, smoothing, normals, seed order, roughness)
+/// of one analysis mesh, on a copy of `mesh` in internal order.
+[[nodiscard]] PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing = {},
+                                            const RoughnessParams& roughness = {});
+
+/// Stages 4–7 on one analysis mesh.
+/// \throw InvalidParams when a parameter is out of range.
+[[nodiscard]] FaceAnalysis analyse_faces(const PreparedMesh& prepared, const SegmentParams& params = {});
+
+/// Splits `mesh` into pieces and prepares each (stages 0b–3 and 6).
+/// \throw InvalidParams when a parameter is out of range.
+[[nodiscard]] PreparedScan prepare(const Mesh& mesh, const SegmentParams& params = {});
+
+/// Whether `prepared` was made with the prepare-time parameters of `params`.
+[[nodiscard]] bool prepared_with(const PreparedScan& prepared, const SegmentParams& params);
+
+/// Stages 4–8 on a prepared scan.
+/// \throw InvalidParams when the prepare-time parameters differ from those
+/// `prepared` was made with, or a parameter is out of range.
+[[nodiscard]] SegmentResult segment(const PreparedScan& prepared, const SegmentParams& params = {});
 
 /// prepare + segment.
 [[nodiscard]] SegmentResult segment(const Mesh& mesh, const SegmentParams& params = {});

@@ -56,7 +56,7 @@ std::vector<EvalScores> FragmentSet::score(const SegmentParams& params) {
   if (prepared_.size() != fragments_.size() || (!prepared_.empty() && !prepared_with(prepared_[0], params))) {
     prepared_.resize(fragments_.size());
     tbb::parallel_for(std::size_t{0}, fragments_.size(), [&](std::size_t i) {
-      prepared_[i] = prepare(fragments_[i].mesh, params.smoothing, params.roughness);
+      prepared_[i] = prepare(fragments_[i].mesh, params);
     });
   }
   std::vector<EvalScores> scores(fragments_.size());

@@ -63,7 +63,26 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
   if (r.fit_threshold) report["fit_threshold"] = threshold_report(*r.fit_threshold, "fit residual");
   report["mesh"] = {{"vertices", mesh.vertex_count()},
                     {"triangles", mesh.triangle_count()},
-                    {"mean_edge_length", c.mean_edge}};
+                    {"mean_edge_length", c.mean_edge},
+                    {"pieces", r.pieces.size() + r.small_pieces},
+                    {"small_pieces", r.small_pieces}};
+  // The scale the faces were judged at, in the mesh's own units.
+  json pieces = json::array();
+  for (const PieceReport& piece : r.pieces) {
+    json entry{{"vertices", piece.vertices},
+               {"analysis_vertices", piece.analysis_vertices},
+               {"analysis_edge_length", piece.analysis_edge},
+               {"resampled", piece.resampled},
+               {"faces", piece.faces},
+               {"fracture_faces", piece.fracture_faces},
+               {"roughness_threshold", piece.threshold.value}};
+    if (piece.fit_threshold) entry["fit_threshold"] = piece.fit_threshold->value;
+    pieces.push_back(std::move(entry));
+  }
+  report["scale"] = {{"analysis_edge_length", r.analysis_edge},
+                     {"analysis_vertices", r.pieces.empty() ? 0 : r.pieces.front().analysis_vertices},
+                     {"resampled", !r.pieces.empty() && r.pieces.front().resampled},
+                     {"pieces", std::move(pieces)}};
   report["cleaning"] = {{"format", c.cleaning.format},
                         {"file_vertices", c.cleaning.file_vertices},
                         {"file_faces", c.cleaning.file_faces},
@@ -82,17 +101,17 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"outline_lines", kinds[0]},
                        {"fracture_ridge_lines", kinds[1]},
                        {"crease_lines", kinds[2]},
-                       {"grown_faces", r.grown_faces},
-                       {"noise_faces_merged", r.noise_faces_merged},
-                       {"thin_faces_dissolved", r.thin_faces_dissolved},
-                       {"rough_patches_split", r.rough_patches_split},
-                       {"edge_strips_dissolved", r.edge_strips_dissolved},
-                       {"faces_before_merging", r.faces_before_merging},
-                       {"similar_merges", r.similar_merges},
-                       {"enclosed_merges", r.enclosed_merges},
-                       {"cylinder_merges", r.cylinder_merges},
-                       {"splinter_merges", r.splinter_merges},
-                       {"seam_vertices_moved", r.seam_vertices_moved}};
+                       {"grown_faces", r.counts.grown_faces},
+                       {"noise_faces_merged", r.counts.noise_faces_merged},
+                       {"thin_faces_dissolved", r.counts.thin_faces_dissolved},
+                       {"rough_patches_split", r.counts.rough_patches_split},
+                       {"edge_strips_dissolved", r.counts.edge_strips_dissolved},
+                       {"faces_before_merging", r.counts.faces_before_merging},
+                       {"similar_merges", r.counts.similar_merges},
+                       {"enclosed_merges", r.counts.enclosed_merges},
+                       {"cylinder_merges", r.counts.cylinder_merges},
+                       {"splinter_merges", r.counts.splinter_merges},
+                       {"seam_vertices_moved", r.counts.seam_vertices_moved}};
   json faces = json::array();
   for (const auto& f : r.faces)
     faces.push_back({{"id", f.id},

@@ -15,6 +15,10 @@ namespace sherd {
 /// ϖ_fit (a number or automatic) are listed by for_each_threshold.
 template <class Params, class Visit>
 void for_each_param(Params& p, Visit&& visit) {
+  visit("analysis_vertices", p.resampling.analysis_vertices,
+        "fragments are analysed at the edge length of a uniform mesh of this many vertices over their surface");
+  visit("resample_above", p.resampling.resample_above,
+        "meshes with more than this many times analysis_vertices are resampled to it (finer ones are analysed as they are)");
   visit("smoothing_iterations", p.smoothing.iterations, "Laplace smoothing iterations (paper: 3)");
   visit("omega", p.growing.omega, "region growing: weight of the local angle term, 0..1");
   visit("beta", p.growing.beta, "region growing: proximity threshold, degrees");
