@@ -299,7 +299,10 @@ PreparedScan prepare(const Mesh& mesh, const SegmentParams& params) {
     const bool resample_it = static_cast<double>(piece.vertices.size()) >
                              params.resampling.resample_above * static_cast<double>(params.resampling.analysis_vertices);
     if (resample_it) {
-      ResampledMesh coarse = timed(t, "resampling", [&] { return resample(whole, params.resampling.analysis_vertices); });
+      ResampledMesh coarse = timed(t, "resampling", [&] {
+        const Csr own_neighbours = piece_count > 1 ? vertex_neighbours(whole) : Csr{};
+        return resample(whole, piece_count > 1 ? own_neighbours : p.neighbours, params.resampling.analysis_vertices);
+      });
       piece.cluster = std::move(coarse.cluster);
       piece.analysis = prepare_analysis(coarse.mesh, params.smoothing, params.roughness);
     } else {

@@ -21,35 +21,24 @@ std::vector<std::uint64_t> cell_keys(const Mesh& mesh, double cell) {
   return keys;
 }
 
-std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-
-/// Cluster id per vertex (no_cluster where no triangle uses it), numbered in
-/// vertex order; returns the number of clusters.
-std::uint32_t cluster_vertices(const Mesh& mesh, double cell, std::vector<std::uint32_t>& cluster) {
+/// Cell cluster id per vertex (no_cluster where no edge touches it):
+/// vertices of one cell joined by edges inside it, found breadth first and
+/// numbered in vertex order; returns the number of clusters.
+std::uint32_t cluster_vertices(const Mesh& mesh, const Csr& neighbours, double cell,
+                               std::vector<std::uint32_t>& cluster, std::vector<std::uint32_t>& queue) {
   const std::vector<std::uint64_t> keys = cell_keys(mesh, cell);
   const std::size_t n = mesh.vertex_count();
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  std::vector<std::uint8_t> used(n, 0);
-  for (const Triangle& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      used[a] = 1;
-      if (keys[a] != keys[b]) continue;
-      const std::uint32_t ra = find(parent, a), rb = find(parent, b);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-    }
-  }
   cluster.assign(n, no_cluster);
   std::uint32_t count = 0;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (!used[v]) continue;
-    const std::uint32_t root = find(parent, v);
-    // Roots are the smallest vertex of their cluster, so they come first.
-    cluster[v] = root == v ? count++ : cluster[root];
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (cluster[s] != no_cluster || neighbours.degree(s) == 0) continue;
+    queue.clear();
+    queue.push_back(s);
+    cluster[s] = count;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (std::uint32_t u : neighbours[queue[head]])
+        if (cluster[u] == no_cluster && keys[u] == keys[s]) cluster[u] = count, queue.push_back(u);
+    ++count;
   }
   return count;
 }
@@ -69,16 +58,16 @@ double uniform_edge_length(double area, std::size_t vertices) {
   return std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(std::max<std::size_t>(vertices, 1))));
 }
 
-ResampledMesh resample(const Mesh& mesh, std::size_t target_vertices) {
+ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t target_vertices) {
   ResampledMesh out;
   const std::size_t n = mesh.vertex_count();
   // Seeds: of every cell cluster, the member nearest to the cluster's mean.
   // Small clusters (under a quarter of the size a vertex's cluster has on
   // average: where the surface clips a cell's corner, or noise pokes into
   // the next cell) give none, or their seeds would crowd their neighbours'.
-  std::vector<std::uint32_t> cell_cluster, seed;
+  std::vector<std::uint32_t> cell_cluster, seed, queue;
   const auto find_seeds = [&](double edge) {
-    const std::uint32_t count = cluster_vertices(mesh, edge, cell_cluster);
+    const std::uint32_t count = cluster_vertices(mesh, neighbours, edge, cell_cluster, queue);
     std::vector<Eigen::Vector3d> mean(count, Eigen::Vector3d::Zero());
     std::vector<std::uint32_t> members(count, 0);
     for (std::size_t v = 0; v < n; ++v) {
@@ -111,31 +100,44 @@ ResampledMesh resample(const Mesh& mesh, std::size_t target_vertices) {
   const auto count = static_cast<std::uint32_t>(seed.size());
 
   // Regions: every vertex joins its nearest seed, breadth first over the
-  // mesh edges (a Voronoi diagram on the surface, in rings).
-  const Csr neighbours = vertex_neighbours(mesh);
+  // mesh edges (a Voronoi diagram on the surface, in rings). A component of
+  // the mesh without a seed becomes one region.
   out.cluster.assign(n, no_cluster);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(n);
-  for (std::uint32_t c = 0; c < count; ++c)
-    if (seed[c] != no_cluster) {
-      out.cluster[seed[c]] = static_cast<std::uint32_t>(out.representative.size());
-      out.representative.push_back(seed[c]);
-      queue.push_back(seed[c]);
-    }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t v = queue[head];
-    for (std::uint32_t u : neighbours[v])
-      if (out.cluster[u] == no_cluster) out.cluster[u] = out.cluster[v], queue.push_back(u);
-  }
-  // A piece of the mesh without a seed of its own keeps its cell clusters.
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (out.cluster[v] != no_cluster || cell_cluster[v] == no_cluster) continue;
+  queue.clear();
+  const auto add_seed = [&](std::uint32_t v) {
     out.cluster[v] = static_cast<std::uint32_t>(out.representative.size());
     out.representative.push_back(v);
-    for (std::size_t head = queue.size(), end = (queue.push_back(v), queue.size()); head < end;
-         ++head, end = queue.size())
+    queue.push_back(v);
+  };
+  std::size_t head = 0;
+  const auto grow = [&] {
+    for (; head < queue.size(); ++head)
       for (std::uint32_t u : neighbours[queue[head]])
-        if (out.cluster[u] == no_cluster) out.cluster[u] = out.cluster[v], queue.push_back(u);
+        if (out.cluster[u] == no_cluster) out.cluster[u] = out.cluster[queue[head]], queue.push_back(u);
+  };
+  for (std::uint32_t c = 0; c < count; ++c)
+    if (seed[c] != no_cluster) add_seed(seed[c]);
+  grow();
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (out.cluster[v] == no_cluster && neighbours.degree(v) > 0) add_seed(v), grow();
+  // Rings are a coarse measure on an irregular mesh: a few passes move each
+  // vertex to the region, among its own and its neighbours', whose seed is
+  // nearest in space, so that regions become compact and their borders
+  // straight (what makes their dual a clean triangulation).
+  for (int pass = 0; pass < 3; ++pass) {
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if (out.cluster[v] == no_cluster || out.representative[out.cluster[v]] == v) continue;
+      const Vec3& p = mesh.positions[v];
+      std::uint32_t best = out.cluster[v];
+      float best_distance = (mesh.positions[out.representative[best]] - p).squaredNorm();
+      for (std::uint32_t u : neighbours[v]) {
+        const std::uint32_t c = out.cluster[u];
+        if (c == best) continue;
+        const float d = (mesh.positions[out.representative[c]] - p).squaredNorm();
+        if (d < best_distance) best_distance = d, best = c;
+      }
+      out.cluster[v] = best;
+    }
   }
 
   out.mesh.positions.resize(out.representative.size());

@@ -25,7 +25,7 @@
 // edge-collapse simplifiers are adaptive by design (few large triangles on
 // flat parts, many on rough ones), while the stages after this one read
 // rings and assume a roughly uniform sampling. Clustering is uniform and
-// linear in the mesh (two passes of union–find over the edges).
+// linear in the mesh (three breadth-first passes over the edges).
 #pragma once
 
 #include "sherd/mesh.h"
@@ -65,7 +65,8 @@ struct ResampledMesh {
 /// over `area` (2 triangles per vertex, each equilateral).
 [[nodiscard]] double uniform_edge_length(double area, std::size_t vertices);
 
-/// Clusters `mesh` into about `target_vertices` clusters (see the header).
-[[nodiscard]] ResampledMesh resample(const Mesh& mesh, std::size_t target_vertices);
+/// Resamples `mesh`, whose 1-rings are `neighbours`, to about
+/// `target_vertices` vertices (see the header).
+[[nodiscard]] ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t target_vertices);
 
 }  // namespace sherd
