@@ -159,6 +159,58 @@ TEST(Pipeline, ResultDoesNotDependOnInputVertexOrder) {
   EXPECT_EQ(a.lines.size(), b.lines.size());
 }
 
+/// `a` and `b` side by side in one mesh, b shifted along x by `gap`.
+Mesh side_by_side(const Mesh& a, const Mesh& b, float gap) {
+  Mesh both = a;
+  const auto offset = static_cast<std::uint32_t>(a.vertex_count());
+  for (const Vec3& p : b.positions) both.positions.push_back(p + Vec3(gap, 0, 0));
+  for (const Triangle& t : b.triangles) both.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  return both;
+}
+
+TEST(Pipeline, EachPieceIsSegmentedOnItsOwn) {
+  // A plain box beside a box with a rough top: alone, the plain box would
+  // be all original with the automatic threshold at its floor; in one file
+  // its result must not change because of its neighbour.
+  const Mesh plain = test::box(2.0, 1.5, 1.0, 0.04).mesh();
+  const Mesh rough = test::box_with_rough_top(2.0, 1.5, 1.0, 0.04, 1.0).mesh();
+  const SegmentResult alone_plain = segment(plain), alone_rough = segment(rough);
+  const SegmentResult both = segment(side_by_side(plain, rough, 5.0f));
+  ASSERT_EQ(both.pieces.size(), 2u);
+  EXPECT_EQ(both.labels.count, alone_plain.labels.count + alone_rough.labels.count);
+  EXPECT_EQ(count_fracture(both), count_fracture(alone_plain) + count_fracture(alone_rough));
+  // Vertex by vertex the same faces, up to numbering.
+  std::map<int, int> same;
+  for (std::size_t v = 0; v < plain.vertex_count(); ++v) {
+    const int f = both.labels.face_of_vertex[v];
+    EXPECT_EQ(same.try_emplace(f, alone_plain.labels.face_of_vertex[v]).first->second,
+              alone_plain.labels.face_of_vertex[v]);
+  }
+  const std::size_t offset = plain.vertex_count();
+  for (std::size_t v = 0; v < rough.vertex_count(); ++v) {
+    const int f = both.labels.face_of_vertex[offset + v];
+    EXPECT_EQ(same.try_emplace(f, 1000 + alone_rough.labels.face_of_vertex[v]).first->second,
+              1000 + alone_rough.labels.face_of_vertex[v]);
+    EXPECT_EQ(both.fracture[f], alone_rough.fracture[alone_rough.labels.face_of_vertex[v]]);
+  }
+}
+
+TEST(Pipeline, TinyLoosePieceIsOneFaceAndSaidSo) {
+  Mesh scan = test::box(2.0, 1.5, 1.0, 0.04).mesh();
+  const auto first = static_cast<std::uint32_t>(scan.vertex_count());
+  for (const Vec3& p : {Vec3(5, 0, 0), Vec3(5.1f, 0, 0), Vec3(5, 0.1f, 0), Vec3(5, 0, 0.1f)})
+    scan.positions.push_back(p);
+  for (const Triangle& t : std::vector<Triangle>{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}})
+    scan.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+  const SegmentResult r = segment(scan);
+  EXPECT_EQ(r.pieces.size(), 1u);
+  EXPECT_EQ(r.small_pieces, 1u);
+  EXPECT_EQ(r.labels.count, 7);
+  for (std::uint32_t v = first; v < first + 4; ++v) EXPECT_EQ(r.labels.face_of_vertex[v], r.labels.face_of_vertex[first]);
+  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
+                          [](const std::string& w) { return w.find("loose piece") != std::string::npos; }));
+}
+
 TEST(Pipeline, PreparedScanRejectsOtherSmoothing) {
   auto builder = test::box(1.0, 1.0, 1.0, 0.1);
   const PreparedScan prepared = prepare(builder.mesh());

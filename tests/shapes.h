@@ -80,14 +80,17 @@ inline MeshBuilder box(double a, double b, double c, double h,
 /// Box whose +z side (patch 1) is a rough break: its interior vertices move
 /// along z by a sum of random waves 3 to 8 h long plus per-vertex noise,
 /// with heights up to about ± `amplitude`·h, fading out towards the rim.
+/// With `relief` > 0, the waves, heights and fade are in multiples of
+/// `relief` instead of h: the same break sampled at any spacing h.
 inline MeshBuilder box_with_rough_top(double a, double b, double c, double h, double amplitude,
-                                      unsigned seed = 7) {
+                                      unsigned seed = 7, double relief = 0) {
+  const double unit_length = relief > 0 ? relief : h;
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> unit(0, 1);
   struct Wave { double kx, ky, phase; };
   std::vector<Wave> waves;
   for (int i = 0; i < 12; ++i) {
-    const double length = h * (3 + 5 * unit(random)), direction = 2 * std::numbers::pi * unit(random);
+    const double length = unit_length * (3 + 5 * unit(random)), direction = 2 * std::numbers::pi * unit(random);
     const double k = 2 * std::numbers::pi / length;
     waves.push_back({k * std::cos(direction), k * std::sin(direction), 2 * std::numbers::pi * unit(random)});
   }
@@ -97,8 +100,8 @@ inline MeshBuilder box_with_rough_top(double a, double b, double c, double h, do
     if (patch != 1 || rim < 1e-6) return p;
     double height = 0.6 * (unit(random) - 0.5);
     for (const Wave& w : waves) height += std::sin(w.kx * p.x() + w.ky * p.y() + w.phase) / 3;
-    const double fade = std::min(1.0, rim / (3 * h));
-    return Vec3(p + Vec3(0, 0, float(amplitude * h * fade * height)));
+    const double fade = std::min(1.0, rim / (3 * unit_length));
+    return Vec3(p + Vec3(0, 0, float(amplitude * unit_length * fade * height)));
   });
 }
 
