@@ -111,6 +111,16 @@ void require(bool ok, const char* what) {
   if (!ok) throw InvalidParams(what);
 }
 
+/// Faces holding under 1% of the vertices each.
+std::size_t tiny_faces(const FaceLabels& labels) {
+  std::vector<std::size_t> size(labels.count, 0);
+  std::size_t used = 0;
+  for (std::int32_t f : labels.face_of_vertex)
+    if (f >= 0) ++size[f], ++used;
+  return static_cast<std::size_t>(
+      std::count_if(size.begin(), size.end(), [&](std::size_t s) { return 100 * s < used; }));
+}
+
 }  // namespace
 
 void validate(const SegmentParams& p) {
@@ -251,6 +261,12 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
         judged.separability, weak_separability));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
+  const std::size_t tiny = tiny_faces(merged.labels);
+  if (r.labels.count >= 10 && 2 * tiny > static_cast<std::size_t>(r.labels.count))
+    r.warnings.push_back(fmt::format(
+        "{} of {} faces hold under 1% of the vertices each: over-segmented, the scan may be noisier than "
+        "the analysis scale handles; try --analysis-vertices {} or --smoothing-iterations {}",
+        tiny, r.labels.count, std::max<std::size_t>(p.mesh.vertex_count() / 2, 1000), params.smoothing.iterations + 2));
   return r;
 }
 
@@ -390,7 +406,15 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
       r.fit_threshold = a.fit_threshold;
       r.analysis_edge = piece.analysis_edge;
     }
-    for (const std::string& w : a.warnings)
+    std::vector<std::string> warnings = a.warnings;
+    // Coarser than a third of the analysis resolution: faces narrower than
+    // a few edges (rims, small breaks) are out of reach.
+    if (3 * piece.analysis.mesh.vertex_count() < params.resampling.analysis_vertices &&
+        piece.analysis.mesh.vertex_count() >= 100)
+      warnings.push_back(fmt::format(
+          "coarse mesh ({} vertices; sherd analyses at {}): narrow faces may be missed or misjudged; a finer scan helps",
+          piece.analysis.mesh.vertex_count(), params.resampling.analysis_vertices));
+    for (const std::string& w : warnings)
       r.warnings.push_back(p.pieces.size() > 1 ? fmt::format("piece {} of {}: {}", k + 1, p.pieces.size(), w) : w);
     r.pieces.push_back(std::move(report));
   }

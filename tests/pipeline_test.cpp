@@ -22,6 +22,11 @@ std::size_t count_fracture(const SegmentResult& r) {
   return n;
 }
 
+bool warns(const SegmentResult& r, const char* what) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(),
+                     [&](const std::string& w) { return w.find(what) != std::string::npos; });
+}
+
 std::size_t count_kind(const SegmentResult& r, LineKind kind) {
   std::size_t n = 0;
   for (const auto& line : r.lines) n += line.kind == kind;
@@ -207,8 +212,26 @@ TEST(Pipeline, TinyLoosePieceIsOneFaceAndSaidSo) {
   EXPECT_EQ(r.small_pieces, 1u);
   EXPECT_EQ(r.labels.count, 7);
   for (std::uint32_t v = first; v < first + 4; ++v) EXPECT_EQ(r.labels.face_of_vertex[v], r.labels.face_of_vertex[first]);
-  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
-                          [](const std::string& w) { return w.find("loose piece") != std::string::npos; }));
+  EXPECT_TRUE(warns(r, "loose piece"));
+}
+
+TEST(Pipeline, CoarseMeshIsSaidToBeCoarse) {
+  // 8k vertices, under a third of the 30k the method analyses at; 32k not.
+  EXPECT_TRUE(warns(segment(test::box(2.0, 1.5, 1.0, 0.04).mesh()), "coarse mesh"));
+  EXPECT_FALSE(warns(segment(test::box(2.0, 1.5, 1.0, 0.02).mesh()), "coarse mesh"));
+}
+
+TEST(Pipeline, MostlyTinyFacesAreSaidToBeOverSegmented) {
+  // Without noise-face merging or smoothing, the rough top falls apart
+  // into many faces of a few vertices.
+  SegmentParams params;
+  params.noise.min_vertices = 1;
+  params.smoothing.iterations = 0;
+  params.merging.splinter_share = 0;
+  const SegmentResult r = segment(test::box_with_rough_top(2.0, 1.5, 1.0, 0.02, 3.0).mesh(), params);
+  ASSERT_GE(r.labels.count, 20);
+  EXPECT_TRUE(warns(r, "over-segmented"));
+  EXPECT_FALSE(warns(segment(test::box_with_rough_top(2.0, 1.5, 1.0, 0.02, 3.0).mesh()), "over-segmented"));
 }
 
 TEST(Pipeline, PreparedScanRejectsOtherSmoothing) {
