@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# The resolution sweep: the same fragments at several resolutions, scored
+# against their true labels, with the time and peak memory of segmenting
+# each. Synthetic: `sherd synth` abraded+noisy, 2 per object (seed 11), at
+# each size (1 per object above 1M) — abrasion and noise are lengths of the fragment, so every size
+# is the same physical fragment. Real: brick_part02.labelled.ply subdivided
+# 1–3 times with noise of 0.05 of its edge length (sherd_bench_subdivide).
+# Prints the markdown tables of bench/README.md.
+#   bash bench/run_resolution.sh [BUILD_DIR] [SETS_DIR] [SIZES...]
+# SETS_DIR keeps the generated sets between runs (generating the 1M set
+# takes about 12 minutes here). Extra flags for `sherd segment` in
+# SHERD_FLAGS, e.g. SHERD_FLAGS="--scan-seams 1".
+set -euo pipefail
+build=${1:-build}
+sets=${2:-out/resolution}
+shift 2 || shift $#
+sizes=("$@")
+[ ${#sizes[@]} -gt 0 ] || sizes=(10000 20000 50000 200000 1000000)
+real=${SHERD_REAL_DATA:-../shared/data/real}/brick_part02.labelled.ply
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_BUILD_BENCH=ON >/dev/null
+cmake --build "$build" --target sherd_cli sherd_synth_cli sherd_bench_subdivide >/dev/null
+mkdir -p "$sets"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Segments every mesh of SET one process at a time under /usr/bin/time,
+# scores the set and prints one table row.
+row() {
+  local label=$1 set=$2
+  rm -rf "$work/pred" "$work/times"
+  mkdir -p "$work/pred" "$work/times"
+  for f in "$set"/*.ply; do
+    /usr/bin/time -f '%e %M' -o "$work/times/$(basename "$f").t" \
+      "$build/sherd" segment -q "$f" -o "$work/pred" ${SHERD_FLAGS:-} >/dev/null
+  done
+  "$build/sherd" eval "$set" "$work/pred" --json "$work/scores.json" >/dev/null
+  python3 - "$label" "$work/scores.json" "$work/times" "$work/pred" <<'PY'
+import glob, json, os, statistics, sys
+label, scores, times, pred = sys.argv[1:5]
+rows = [f["scores"] for f in json.load(open(scores))["fragments"]]
+n = len(rows)
+mean = lambda k: sum(r[k] for r in rows) / n
+within = sum(abs(r["faces_found"] - r["faces_true"]) <= 1 for r in rows) / n
+walls, peaks = [], []
+for t in glob.glob(os.path.join(times, "*.t")):
+    wall, kb = open(t).read().split()[-2:]
+    walls.append(float(wall)); peaks.append(int(kb) / 1024)
+vertices = statistics.median(r["vertices"] for r in rows)
+h = statistics.median(json.load(open(p))["scale"]["analysis_edge_length"] / json.load(open(p))["mesh"]["mean_edge_length"]
+                      for p in glob.glob(os.path.join(pred, "*.json")))
+print(f"| {label} | {n} | {vertices:,.0f} | {h:.2f} | {mean('fracture_balanced_accuracy'):.3f} | "
+      f"{mean('adjusted_rand_index'):.3f} | {mean('outline_recall'):.3f} | {100 * within:.0f} % | "
+      f"{statistics.median(walls):.2f} s | {max(peaks):.0f} MiB |")
+PY
+}
+
+header='| set | fragments | median vertices | analysis edge / ℓ | fracture bAcc | ARI | outline recall | faces ±1 | time per fragment (median) | peak RSS (max) |'
+rule='|---|---|---|---|---|---|---|---|---|---|'
+echo "$header"
+echo "$rule"
+for n in "${sizes[@]}"; do
+  count=2
+  [ "$n" -le 1000000 ] || count=1
+  [ -f "$sets/synth$n/manifest.json" ] ||
+    "$build/sherd" synth -o "$sets/synth$n" --levels abraded+noisy --count $count --seed 11 --vertices "$n" >/dev/null
+  row "synthetic, $n" "$sets/synth$n"
+done
+if [ -f "$real" ]; then
+  echo
+  echo "$header"
+  echo "$rule"
+  for level in 0 1 2 3; do
+    dir="$sets/brick_x$level"
+    if [ ! -f "$dir/brick_part02.ply" ]; then
+      mkdir -p "$dir"
+      if [ "$level" = 0 ]; then cp "$real" "$dir/brick_part02.ply"
+      else "$build/sherd_bench_subdivide" "$real" "$dir/brick_part02.ply" "$level" 0.05 >/dev/null; fi
+    fi
+    row "brick_part02, subdivided $level×" "$dir"
+  done
+else
+  echo "(real scan not found at $real: set SHERD_REAL_DATA to the folder holding brick_part02.labelled.ply)"
+fi
