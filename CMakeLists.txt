@@ -57,7 +57,8 @@ target_link_libraries(sherd_cli PRIVATE sherd::sherd sherd_eval TBB::tbb fmt::fm
                       CLI11::CLI11 $<BUILD_INTERFACE:sherd_warnings>)
 
 # build/sherd-synth, run by `sherd synth`.
-add_executable(sherd_synth_cli apps/synth/main.cpp apps/synth/cmd_synth.cpp apps/huge_pages.cpp)
+add_executable(sherd_synth_cli apps/synth/main.cpp apps/synth/cmd_synth.cpp apps/huge_pages.cpp
+               apps/parse_errors.cpp)
 set_target_properties(sherd_synth_cli PROPERTIES OUTPUT_NAME sherd-synth RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(sherd_synth_cli PRIVATE apps)
 target_link_libraries(sherd_synth_cli PRIVATE sherd::sherd sherd_synth TBB::tbb fmt::fmt nlohmann_json::nlohmann_json

@@ -8,6 +8,8 @@
 #include <fmt/core.h>
 
 #include <exception>
+#include <optional>
+#include <string>
 
 namespace sherd::cli {
 
@@ -25,12 +27,22 @@ void add_calibrate_command(CLI::App& app);
 /// allocations to reuse (apps/huge_pages.cpp).
 void prefault_heap(std::size_t bytes);
 
+/// After a failed parse of `app`: the line that names the first unknown
+/// flag or subcommand left over, with the nearest known one; nothing when
+/// no argument is left over.
+[[nodiscard]] std::optional<std::string> explain_unknown_argument(const CLI::App& app);
+
 /// Parses and runs `app`; a sherd::Error becomes one line on stderr and
 /// exit 1, anything else an internal error and exit 2.
 inline int run(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0)
+      if (const auto line = explain_unknown_argument(app)) {
+        fmt::print(stderr, "sherd: {}\n", *line);
+        return e.get_exit_code();
+      }
     return app.exit(e);
   } catch (const Error& e) {
     fmt::print(stderr, "sherd: {}\n", e.what());

@@ -179,6 +179,18 @@ TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
   EXPECT_EQ(report["summary"]["faces"], 1);
 }
 
+TEST_F(Cli, AMistypedSubcommandOrFlagIsNamed) {
+  CliRun r = sherd("segmnt x.ply -o out");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.err, "sherd: unknown subcommand 'segmnt' (did you mean segment?); the subcommands are segment, synth, "
+                   "eval, calibrate\n");
+  const fs::path in = write_box("frag.ply");
+  r = sherd("segment " + in.string() + " --betta 9 -o " + (dir_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.err, "sherd: unknown flag --betta (did you mean --beta?); sherd segment --help lists the flags\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 /// One bad input: the run fails, stderr is one line naming the file and
 /// containing `problem`, and nothing is left in the output folder.
 void expect_rejected(Cli& cli, const CliRun& r, const std::string& file, const std::string& problem) {
