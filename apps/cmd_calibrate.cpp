@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace sherd::cli {
 namespace {
@@ -33,8 +34,26 @@ void run(const CalibrateOptions& o) {
   const SegmentParams start = o.start.empty() ? SegmentParams{} : read_params_file(o.start);
   FragmentSet set(std::move(fragments));
   const auto axes = default_calibration_axes();
-  fmt::print(stderr, "calibrating on {} fragments...\n", set.fragments().size());
-  const CalibrationResult result = calibrate(set, start, axes, o.rounds);
+  std::size_t per_round = 0;
+  for (const auto& axis : axes) per_round += axis.candidates.size();
+  fmt::print(stderr, "calibrating on {} fragments: up to {} rounds of {} evaluations\n", set.fragments().size(),
+             o.rounds, per_round);
+  // One line per axis searched, as it finishes, so that a log shows how far a long search has come.
+  std::size_t tried = 0;
+  std::optional<CalibrationStep> best;
+  const auto progress = [&](const CalibrationStep& step) {
+    if (!best || step.objective > best->objective) best = step;
+    const std::size_t done = ++tried, in_round = (done - 1) % per_round + 1;
+    std::size_t axis_end = 0;
+    for (const auto& axis : axes)
+      if ((axis_end += axis.candidates.size()) == in_round) {
+        fmt::print(stderr, "round {}, {}: best {:.4g} of {} tried (objective {:.4f}); {} evaluations done\n",
+                   (done - 1) / per_round + 1, step.axis, best->value, axis.candidates.size(), best->objective,
+                   done);
+        best.reset();
+      }
+  };
+  const CalibrationResult result = calibrate(set, start, axes, o.rounds, progress);
   nlohmann::json json = params_to_json(result.params);
   const std::string text = json.dump(1);
   write_file_atomically(o.output, [&](std::ostream& out) { out << text << '\n'; });

@@ -6,6 +6,7 @@
 
 #include "shapes.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -54,6 +55,19 @@ class Cli : public ::testing::Test {
     auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0);
     const fs::path p = dir_ / "in" / name;
     write_ply(p, builder.mesh(), {});
+    return p;
+  }
+  /// The box with its true faces: vertex properties gt_facet (its side) and
+  /// gt_fracture (1 on the rough top).
+  fs::path write_labelled_box(const std::string& name) {
+    auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.05, 1.0);
+    std::vector<std::int32_t> facet(builder.patch_of_vertex().begin(), builder.patch_of_vertex().end());
+    std::vector<std::uint8_t> fracture(facet.size());
+    for (std::size_t v = 0; v < facet.size(); ++v) fracture[v] = facet[v] == 1;
+    const std::vector<PlyVertexProperty> labels = {{"gt_facet", std::span<const std::int32_t>(facet)},
+                                                   {"gt_fracture", std::span<const std::uint8_t>(fracture)}};
+    const fs::path p = dir_ / "in" / name;
+    write_ply(p, builder.mesh(), labels);
     return p;
   }
   std::size_t files_in(const fs::path& d) {
@@ -177,6 +191,18 @@ TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "plane.json"));
   EXPECT_GT(report["cleaning"]["unreferenced_vertices"].get<int>(), 0);
   EXPECT_EQ(report["summary"]["faces"], 1);
+}
+
+TEST_F(Cli, CalibrateSaysHowFarItHasCome) {
+  write_labelled_box("labelled.ply");
+  const CliRun r = sherd("calibrate " + (dir_ / "in" / "labelled.ply").string() + " --rounds 1 -o " +
+                         (dir_ / "tuned.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("calibrating on 1 fragments: up to 1 rounds of 63 evaluations\n"), std::string::npos) << r.err;
+  for (const char* axis : {"fit_threshold", "roughness_threshold", "tau", "beta", "gamma", "rho", "omega"})
+    EXPECT_NE(r.err.find(fmt::format("round 1, {}: best ", axis)), std::string::npos) << axis << "\n" << r.err;
+  EXPECT_NE(r.err.find("(objective "), std::string::npos);
+  EXPECT_NE(r.err.find("; 63 evaluations done\n"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, AMistypedSubcommandOrFlagIsNamed) {
