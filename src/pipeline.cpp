@@ -246,9 +246,12 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   if (r.labels.count == 1) r.warnings.push_back("the whole mesh is one face");
   if (judged.weak)
     r.warnings.push_back(fmt::format(
-        "weak roughness split (separability {:.2f} < {:.2f}): face types may be unreliable; "
-        "fit the threshold on labelled fragments with sherd calibrate",
-        judged.separability, weak_separability));
+        "weak roughness split (separability {:.2f} < {:.2f}): face types may be unreliable, or the break "
+        "too smooth to tell from the surface at this mesh resolution; look at the histogram of {} in the "
+        ".segmented.ply (CloudCompare: scalar fields) and, if it has two humps, give {} between them "
+        "(automatic: {:.3g}); with labelled fragments, sherd calibrate fits it",
+        judged.separability, weak_separability, r.fit_threshold ? "fit_residual" : "roughness",
+        r.fit_threshold ? "--fit-threshold" : "--roughness-threshold", judged.value));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
   return r;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -215,6 +216,27 @@ TEST_F(Cli, AMistypedSubcommandOrFlagIsNamed) {
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(r.err, "sherd: unknown flag --betta (did you mean --beta?); sherd segment --help lists the flags\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Cli, AWeakSplitSaysWhatToDoWithoutLabelledFragments) {
+  // Every side noisy, the largest two at the middle amplitude and the
+  // others a step below and above it: one population of roughness, no clear
+  // split (separability 0.65 with this seed).
+  std::mt19937 random(6);
+  std::uniform_real_distribution<float> unit(-1, 1);
+  const std::array<float, 6> level = {0, 0, -0.5f, 0.5f, -1, 1};
+  auto builder = test::box(1.0, 0.8, 0.5, 0.04, [&](int side, const Vec3& p) {
+    const float x = unit(random), y = unit(random), z = unit(random);
+    return Vec3(p + 0.015f * std::pow(3.0f, level[side]) * Vec3(x, y, z));
+  });
+  write_ply(dir_ / "in" / "noisy.ply", builder.mesh(), {});
+  const CliRun r = sherd("segment " + (dir_ / "in" / "noisy.ply").string() + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_NE(r.out.find("warning: weak roughness split"), std::string::npos) << r.out;
+  for (const char* advice : {"too smooth to tell from the surface at this mesh resolution",
+                             "histogram of fit_residual in the .segmented.ply", "give --fit-threshold between them",
+                             "(automatic: 0.000"})
+    EXPECT_NE(r.out.find(advice), std::string::npos) << advice << "\n" << r.out;
 }
 
 /// One bad input: the run fails, stderr is one line naming the file and
