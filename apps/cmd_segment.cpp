@@ -106,7 +106,7 @@ std::string run_one(const fs::path& input, const fs::path& outdir, const Segment
   result.timings.insert(result.timings.begin(), {"read", read_seconds});
   ResultContext context{input, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_result(outdir, loaded.mesh, result, context);
+  write_result(outdir / input.stem(), loaded.mesh, result, context);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t fracture = 0;
   for (auto f : result.fracture) fracture += f;
@@ -146,6 +146,12 @@ void run(SegmentOptions& o) {
   std::error_code ec;
   fs::create_directories(o.outdir, ec);
   if (ec || !fs::is_directory(o.outdir)) throw IoError(o.outdir, "cannot create output folder: " + ec.message());
+  for (const fs::path& set : incomplete_result_sets(o.outdir))
+    if (std::none_of(files.begin(), files.end(), [&](const fs::path& file) { return o.outdir / file.stem() == set; }))
+      fmt::print(stderr,
+                 "sherd: warning: {}.*: incomplete result set from an earlier run (its .json is missing); "
+                 "segment its input again, or delete it\n",
+                 set.string());
 
   std::vector<std::string> lines(files.size());
   std::vector<char> failed(files.size(), 0);

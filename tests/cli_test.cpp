@@ -194,6 +194,41 @@ TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
   EXPECT_EQ(report["summary"]["faces"], 1);
 }
 
+TEST_F(Cli, AResultSetThatCannotBeWrittenWholeIsRemovedWithItsEarlierJson) {
+  const fs::path in = write_box("frag.ply");
+  fs::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "out" / "frag.json") << "{}\n";  // from an earlier run
+  fs::create_directories(dir_ / "out" / "frag.edges.obj");  // the OBJ cannot take its place
+  const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("frag.edges.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "frag.segmented.ply"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "frag.json"));
+}
+
+TEST_F(Cli, AnIncompleteResultSetFromAnEarlierRunIsReported) {
+  const fs::path in = write_box("frag.ply");
+  fs::create_directories(dir_ / "out" / "sub");
+  std::ofstream(dir_ / "out" / "sub" / "old.segmented.ply") << "ply\n";
+  std::ofstream(dir_ / "out" / "whole.segmented.ply") << "ply\n";
+  std::ofstream(dir_ / "out" / "whole.json") << "{}\n";
+  const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "sherd: warning: " + (dir_ / "out" / "sub" / "old").string() +
+                       ".*: incomplete result set from an earlier run (its .json is missing); segment its input "
+                       "again, or delete it\n");
+}
+
+TEST_F(Cli, AFileNameThatIsNotUtf8KeepsItsNameOnDiskAndAReadableJson) {
+  const std::string name = "scherbe_\xe9\xfc";
+  const fs::path in = write_box(name + ".ply");
+  const CliRun r = sherd("segment '" + in.string() + "' -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 3u);
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / (name + ".json")));
+  EXPECT_EQ(report["input"], (dir_ / "in").string() + "/scherbe_\xef\xbf\xbd\xef\xbf\xbd.ply");  // U+FFFD twice
+}
+
 TEST_F(Cli, CalibrateSaysHowFarItHasCome) {
   write_labelled_box("labelled.ply");
   const CliRun r = sherd("calibrate " + (dir_ / "in" / "labelled.ply").string() + " --rounds 1 -o " +

@@ -1,5 +1,6 @@
 #include "sherd/io/write_result.h"
 
+#include "sherd/errors.h"
 #include "sherd/io/params_json.h"
 #include "sherd/io/write_mesh.h"
 
@@ -7,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <set>
 
 namespace sherd {
 namespace {
@@ -29,10 +31,45 @@ std::array<std::uint8_t, 3> hsv(double h, double s, double v) {
   return {byte(r), byte(g), byte(b)};
 }
 
-/// File stem without the last extension: "a/b/frag.ply" → "frag".
-std::string stem_of(const std::filesystem::path& input) { return input.stem().string(); }
+constexpr std::string_view kPlySuffix = ".segmented.ply", kObjSuffix = ".edges.obj", kJsonSuffix = ".json";
+
+/// `base` with `suffix` appended to its file name.
+std::filesystem::path with_suffix(const std::filesystem::path& base, std::string_view suffix) {
+  std::filesystem::path file = base;
+  file += suffix;
+  return file;
+}
+
+/// The base of a result set's PLY or OBJ ("out/frag.edges.obj" → "out/frag"),
+/// empty for any other file.
+std::filesystem::path result_base(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  for (const std::string_view suffix : {kPlySuffix, kObjSuffix})
+    if (name.size() > suffix.size() && name.ends_with(suffix))
+      return file.parent_path() / name.substr(0, name.size() - suffix.size());
+  return {};
+}
 
 }  // namespace
+
+std::array<std::filesystem::path, 3> result_paths(const std::filesystem::path& base) {
+  return {with_suffix(base, kPlySuffix), with_suffix(base, kObjSuffix), with_suffix(base, kJsonSuffix)};
+}
+
+bool is_result_file(const std::filesystem::path& file) { return !result_base(file).empty(); }
+
+std::vector<std::filesystem::path> incomplete_result_sets(const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  std::set<fs::path> incomplete;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
+    const fs::path base = result_base(it->path());
+    std::error_code unknown;
+    if (!base.empty() && !fs::exists(with_suffix(base, kJsonSuffix), unknown) && !unknown) incomplete.insert(base);
+  }
+  return {incomplete.begin(), incomplete.end()};
+}
 
 std::array<std::uint8_t, 3> face_colour(std::int32_t face, bool fracture) {
   if (face < 0) return {40, 40, 40};
@@ -143,11 +180,9 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
   return report;
 }
 
-std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& outdir, const Mesh& mesh,
+std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& base, const Mesh& mesh,
                                                   const SegmentResult& r, const ResultContext& c) {
-  const std::string stem = stem_of(c.input);
-  const std::array<std::filesystem::path, 3> paths{outdir / (stem + ".segmented.ply"), outdir / (stem + ".edges.obj"),
-                                                   outdir / (stem + ".json")};
+  const std::array<std::filesystem::path, 3> paths = result_paths(base);
   const std::size_t n = mesh.vertex_count();
   std::vector<std::uint8_t> fracture(n, 0), red(n), green(n), blue(n);
   for (std::size_t v = 0; v < n; ++v) {
@@ -166,16 +201,24 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& o
       {"blue", std::span<const std::uint8_t>(blue)},
   };
   if (!r.fit_residual.empty()) properties.push_back({"fit_residual", std::span<const float>(r.fit_residual)});
-  const auto start = std::chrono::steady_clock::now();
-  write_ply(paths[0], mesh, properties);
-  std::vector<std::vector<std::uint32_t>> polylines;
-  polylines.reserve(r.lines.size());
-  for (const auto& line : r.lines) polylines.push_back(line.vertices);
-  write_obj_polylines(paths[1], mesh, polylines);
-  nlohmann::json report = result_report(mesh, r, c);
-  report["timings_s"]["write"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string json = report.dump(1);
-  write_file_atomically(paths[2], [&](std::ostream& out) { out << json << '\n'; });
+  std::error_code ec;
+  std::filesystem::remove(paths[2], ec);
+  if (ec) throw IoError(paths[2], "cannot remove the earlier result: " + ec.message());
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    write_ply(paths[0], mesh, properties);
+    std::vector<std::vector<std::uint32_t>> polylines;
+    polylines.reserve(r.lines.size());
+    for (const auto& line : r.lines) polylines.push_back(line.vertices);
+    write_obj_polylines(paths[1], mesh, polylines);
+    nlohmann::json report = result_report(mesh, r, c);
+    report["timings_s"]["write"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string json = report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+    write_file_atomically(paths[2], [&](std::ostream& out) { out << json << '\n'; });
+  } catch (...) {
+    for (const auto& path : paths) std::filesystem::remove(path, ec);
+    throw;
+  }
   return paths;
 }
 

@@ -1,5 +1,6 @@
 // The files `sherd segment` writes for an input NAME.ext (SPEC, file
-// contract): NAME.segmented.ply, NAME.edges.obj and NAME.json.
+// contract): NAME.segmented.ply, NAME.edges.obj and NAME.json, the JSON
+// last, so that a result set whose JSON is there is complete.
 #pragma once
 
 #include "sherd/io/read_mesh.h"
@@ -9,6 +10,7 @@
 
 #include <array>
 #include <filesystem>
+#include <vector>
 
 namespace sherd {
 
@@ -31,10 +33,28 @@ struct ResultContext {
 /// per-stage timings and warnings.
 [[nodiscard]] nlohmann::json result_report(const Mesh& mesh, const SegmentResult& result, const ResultContext& context);
 
-/// Writes the three files into `outdir` (which must exist), each atomically;
-/// the report's timings gain "write", the time of the PLY and OBJ.
-/// Returns their paths.
-std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& outdir, const Mesh& mesh,
+/// The files of the result set `base` (OUTDIR/NAME): NAME.segmented.ply,
+/// NAME.edges.obj, NAME.json.
+[[nodiscard]] std::array<std::filesystem::path, 3> result_paths(const std::filesystem::path& base);
+
+/// Whether `file` is named like the PLY or OBJ of a result set, which a
+/// folder walk must not read back as an input.
+[[nodiscard]] bool is_result_file(const std::filesystem::path& file);
+
+/// The result sets under `folder` and its subfolders that a PLY or OBJ
+/// stands for without their JSON (a run that was interrupted or ran out of
+/// disk while writing them), as bases OUTDIR/NAME, sorted.
+[[nodiscard]] std::vector<std::filesystem::path> incomplete_result_sets(const std::filesystem::path& folder);
+
+/// Writes the result set `base` (its folder must exist), each file
+/// atomically: first the old JSON goes, then the PLY and the OBJ come, the
+/// JSON last; when a write fails, the rest of the set is removed too. So a
+/// set is whole when its JSON is there, and never old files mixed with new.
+/// The report's timings gain "write", the time of the PLY and OBJ; file
+/// names that are not UTF-8 are written into it with U+FFFD for the bytes
+/// that are not. Returns the paths.
+/// \throw IoError when a file cannot be written or the old JSON removed.
+std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& base, const Mesh& mesh,
                                                   const SegmentResult& result, const ResultContext& context);
 
 }  // namespace sherd
