@@ -1,8 +1,11 @@
-// `sherd segment IN... -o OUTDIR`: the main job. Reads every input (files,
-// or every mesh file in a folder), runs the pipeline, writes the three result
-// files per input, and prints one summary line per fragment. Inputs run in
-// parallel (-j); a failed input is reported in one line and does not stop
-// the others; the exit status is 0 only when every input succeeded.
+// `sherd segment IN... -o OUTDIR`: the main job. Plans the batch first
+// (batch.h: files as given, folders walked and mirrored under OUTDIR, result
+// names that would clash settled, bad paths set aside), then runs the
+// pipeline on every input, writes its result set, and prints one summary
+// line per fragment. Inputs run in parallel (-j); a failed input is reported
+// in one line and does not stop the others; the exit status is 0 only when
+// every input succeeded.
+#include "batch.h"
 #include "commands.h"
 
 #include "sherd/errors.h"
@@ -47,33 +50,6 @@ std::string flag_name(const char* name) {
   return flag;
 }
 
-bool is_mesh_file(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const auto& known = mesh_extensions();
-  return std::find(known.begin(), known.end(), ext) != known.end();
-}
-
-/// The files to process: files as given, folders expanded to their mesh
-/// files (not recursive), in sorted order.
-std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
-  std::vector<fs::path> files;
-  for (const std::string& input : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(input, ec)) {
-      std::vector<fs::path> found;
-      for (const auto& entry : fs::directory_iterator(input, ec))
-        if (entry.is_regular_file() && is_mesh_file(entry.path())) found.push_back(entry.path());
-      if (found.empty()) throw InvalidInput(input, "folder holds no .ply, .obj, .off or .stl file");
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else {
-      files.emplace_back(input);
-    }
-  }
-  return files;
-}
-
 /// Progress on stderr: a line rewritten in place on a terminal, nothing
 /// otherwise (the summary lines on stdout already tell a log what happened).
 class Progress {
@@ -95,8 +71,16 @@ class Progress {
   std::mutex mutex_;
 };
 
+/// Creates `folder` and the folders above it.
+/// \throw IoError when it cannot.
+void make_folder(const fs::path& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (!fs::is_directory(folder)) throw IoError(folder, "cannot create output folder: " + ec.message());
+}
+
 /// Processes one input; returns its summary line. Throws sherd::Error.
-std::string run_one(const fs::path& input, const fs::path& outdir, const SegmentParams& params) {
+std::string run_one(const fs::path& input, const fs::path& results, const SegmentParams& params) {
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -106,11 +90,12 @@ std::string run_one(const fs::path& input, const fs::path& outdir, const Segment
   result.timings.insert(result.timings.begin(), {"read", read_seconds});
   ResultContext context{input, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_result(outdir / input.stem(), loaded.mesh, result, context);
+  make_folder(results.parent_path());
+  write_result(results, loaded.mesh, result, context);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t fracture = 0;
   for (auto f : result.fracture) fracture += f;
-  std::string line = fmt::format("{}: {} faces ({} fracture), {} edge lines, {:.2f} s", input.filename().string(),
+  std::string line = fmt::format("{}: {} faces ({} fracture), {} edge lines, {:.2f} s", input.string(),
                                  result.labels.count, fracture, result.lines.size(), seconds);
   for (const auto& warning : result.warnings) line += fmt::format("; warning: {}", warning);
   return line;
@@ -142,47 +127,54 @@ void run(SegmentOptions& o) {
     }
   });
   validate(params);
-  const auto files = expand_inputs(o.inputs);
-  std::error_code ec;
-  fs::create_directories(o.outdir, ec);
-  if (ec || !fs::is_directory(o.outdir)) throw IoError(o.outdir, "cannot create output folder: " + ec.message());
+  make_folder(o.outdir);
+  std::vector<BatchItem> items = plan_batch(o.inputs, o.outdir);
   for (const fs::path& set : incomplete_result_sets(o.outdir))
-    if (std::none_of(files.begin(), files.end(), [&](const fs::path& file) { return o.outdir / file.stem() == set; }))
+    if (std::none_of(items.begin(), items.end(), [&](const BatchItem& item) { return item.results == set; }))
       fmt::print(stderr,
                  "sherd: warning: {}.*: incomplete result set from an earlier run (its .json is missing); "
                  "segment its input again, or delete it\n",
                  set.string());
 
-  std::vector<std::string> lines(files.size());
-  std::vector<char> failed(files.size(), 0);
-  Progress progress(files.size(), !o.quiet);
-  std::mutex print;
+  std::vector<std::string> lines(items.size());
+  std::vector<char> failed(items.size(), 0);
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (!items[i].problem.empty()) {
+      lines[i] = fmt::format("{}: {}", items[i].input.string(), items[i].problem);
+      failed[i] = 1;
+    }
+  Progress progress(items.size(), !o.quiet);
   tbb::task_arena arena(static_cast<int>(std::max(1u, o.jobs)));
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
+    tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
+      const BatchItem& item = items[i];
+      if (!item.problem.empty()) return;
       try {
-        lines[i] = run_one(files[i], o.outdir, params);
+        lines[i] = run_one(item.input, item.results, params);
       } catch (const Error& e) {
         lines[i] = e.what();
         failed[i] = 1;
       } catch (const std::exception& e) {
-        lines[i] = fmt::format("{}: internal error: {}", files[i].string(), e.what());
+        lines[i] = fmt::format("{}: internal error: {}", item.input.string(), e.what());
         failed[i] = 1;
       }
-      progress.finished(files[i].filename().string());
+      progress.finished(item.input.filename().string());
     });
   });
   std::size_t failures = 0;
-  for (std::size_t i = 0; i < files.size(); ++i) {
+  std::string not_segmented;
+  for (std::size_t i = 0; i < items.size(); ++i) {
     if (failed[i]) {
       ++failures;
       fmt::print(stderr, "sherd: {}\n", lines[i]);
+      not_segmented += (not_segmented.empty() ? "" : ", ") + items[i].input.string();
     } else {
       fmt::print("{}\n", lines[i]);
     }
   }
-  if (files.size() > 1)
-    fmt::print("{} of {} fragments segmented, results in {}\n", files.size() - failures, files.size(), o.outdir);
+  if (items.size() > 1)
+    fmt::print("{} of {} fragments segmented, results in {}{}\n", items.size() - failures, items.size(), o.outdir,
+               failures ? "; not segmented: " + not_segmented : "");
   if (failures) exit_status = 1;
 }
 
@@ -193,10 +185,12 @@ void add_segment_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "segment",
       "Segment fragments into faces, label each face original or fracture, extract the edge lines.\n"
-      "Writes OUTDIR/NAME.segmented.ply, OUTDIR/NAME.edges.obj and OUTDIR/NAME.json per input.");
-  cmd->add_option("inputs", options->inputs, "mesh files (.ply .obj .off .stl) or folders of them")
-      ->required()
-      ->check(CLI::ExistingPath);
+      "Writes OUTDIR/NAME.segmented.ply, OUTDIR/NAME.edges.obj and OUTDIR/NAME.json (last) per input NAME.ext.\n"
+      "A folder is walked with its subfolders, mirrored under OUTDIR (SUB/NAME.ext: OUTDIR/SUB/NAME.*), leaving\n"
+      "out hidden files, ._ forks and sherd's own results. Inputs that would write the same NAME keep their\n"
+      "extension in it (frag.obj, frag.ply: frag.obj.*, frag.ply.*); those that still clash are not run.\n"
+      "A bad input is one line on stderr and the others go on; the exit status is 1 if any input failed.");
+  cmd->add_option("inputs", options->inputs, "mesh files (.ply .obj .off .stl) or folders of them")->required();
   cmd->add_option("-o,--output", options->outdir, "output folder (created if missing)")->required();
   cmd->add_option("-j,--jobs", options->jobs, "fragments processed at once")->capture_default_str();
   cmd->add_option("--params", options->params_file,

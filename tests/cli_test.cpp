@@ -47,14 +47,17 @@ class Cli : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
+  /// Writes in/`name` (its folders created).
   fs::path write(const std::string& name, const std::string& bytes) {
     const fs::path p = dir_ / "in" / name;
+    fs::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << bytes;
     return p;
   }
   fs::path write_box(const std::string& name) {
     auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0);
     const fs::path p = dir_ / "in" / name;
+    fs::create_directories(p.parent_path());
     write_ply(p, builder.mesh(), {});
     return p;
   }
@@ -192,6 +195,85 @@ TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "plane.json"));
   EXPECT_GT(report["cleaning"]["unreferenced_vertices"].get<int>(), 0);
   EXPECT_EQ(report["summary"]["faces"], 1);
+}
+
+constexpr const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+TEST_F(Cli, SameNamesFromTwoFoldersAreRefusedBeforeAnyWorkNotOverwritten) {
+  const fs::path a = write_box("trenchA/frag.ply"), b = write_box("trenchB/frag.ply"), c = write_box("c.ply");
+  const CliRun r = sherd("segment " + a.string() + " " + b.string() + " " + c.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  // Each refused input names the other; the third goes on.
+  EXPECT_NE(r.err.find(a.string() + ": not segmented: its results " + (dir_ / "out" / "frag").string() +
+                       ".* would overwrite those of " + b.string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(b.string() + ": not segmented"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 of 3 fragments segmented"), std::string::npos) << r.out;
+  EXPECT_EQ(files_in(dir_ / "out"), 3u);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "c.json"));
+}
+
+TEST_F(Cli, AFolderIsWalkedWithItsSubfoldersMirroredUnderTheOutput) {
+  write_box("trenchA/frag.ply");
+  write_box("trenchB/frag.ply");
+  write_box("trenchB/box 3/frag.ply");
+  write("notes.txt", "not a mesh\n");
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3 of 3 fragments segmented"), std::string::npos) << r.out;
+  for (const char* sub : {"trenchA", "trenchB", "trenchB/box 3"}) {
+    EXPECT_EQ(files_in(dir_ / "out" / sub), std::string(sub) == "trenchB" ? 4u : 3u) << sub;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "out" / sub / "frag.json"));
+    EXPECT_EQ(report["input"], (dir_ / "in" / sub / "frag.ply").string());
+  }
+}
+
+TEST_F(Cli, OneScanInTwoFormatsGetsTwoResultSetsNamedWithTheirExtension) {
+  write("frag.obj", kTriangle);
+  write_box("frag.ply");
+  write_box("other.ply");
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 9u);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "out" / "frag.obj.json"))["mesh"]["vertices"], 3);
+  EXPECT_GT(nlohmann::json::parse(slurp(dir_ / "out" / "frag.ply.json"))["mesh"]["vertices"], 1000);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "frag.ply.segmented.ply"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "other.json"));  // no clash, the usual name
+}
+
+TEST_F(Cli, AFolderWalkSkipsHiddenFilesForksAndItsOwnResults) {
+  write_box("frag.ply");
+  write(".hidden.ply", "not a mesh");
+  write("._frag.ply", "\x00\x05\x16\x07 macOS resource fork");
+  write(".git/x.obj", "not a mesh");
+  const std::string in = (dir_ / "in").string();
+  // Results into the input folder, twice: the second run reads only frag.ply.
+  CliRun r = sherd("segment " + in + " -o " + in);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = sherd("segment " + in + " -o " + in);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "in" / "frag.segmented.segmented.ply"));
+  EXPECT_EQ(files_in(dir_ / "in"), 7u);  // frag.ply, its 3 results, the hidden file, the fork and .git
+}
+
+TEST_F(Cli, AMissingPathOrADanglingLinkStopsOnlyItself) {
+  const fs::path a = write_box("a.ply");
+  fs::create_symlink(dir_ / "in" / "moved.ply", dir_ / "in" / "link.ply");
+  write_box("folder/b.ply");
+  fs::create_symlink(dir_ / "gone.obj", dir_ / "in" / "folder" / "gone.obj");
+  const CliRun r = sherd("segment " + (dir_ / "in" / "absent.ply").string() + " " + a.string() + " " +
+                         (dir_ / "in" / "link.ply").string() + " " + (dir_ / "in" / "folder").string() + " -o " +
+                         (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("absent.ply: no such file or folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("link.ply: dangling link (to " + (dir_ / "in" / "moved.ply").string()), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("gone.obj: dangling link"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
+  EXPECT_NE(r.out.find("2 of 5 fragments segmented"), std::string::npos) << r.out;
+  EXPECT_EQ(files_in(dir_ / "out"), 6u);
 }
 
 TEST_F(Cli, AResultSetThatCannotBeWrittenWholeIsRemovedWithItsEarlierJson) {
