@@ -1,10 +1,10 @@
 // `sherd segment IN... -o OUTDIR`: the main job. Plans the batch first
 // (batch.h: files as given, folders walked and mirrored under OUTDIR, result
 // names that would clash settled, bad paths set aside), then runs the
-// pipeline on every input, writes its result set, and prints one summary
-// line per fragment. Inputs run in parallel (-j); a failed input is reported
-// in one line and does not stop the others; the exit status is 0 only when
-// every input succeeded.
+// pipeline on every input, writes its result set, and prints its line as it
+// finishes. Inputs run in parallel (-j); a failed input is reported in one
+// line and does not stop the others; the summary comes last, in input
+// order; the exit status is 0 only when every input succeeded.
 #include "batch.h"
 #include "commands.h"
 
@@ -19,7 +19,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -50,24 +49,30 @@ std::string flag_name(const char* name) {
   return flag;
 }
 
-/// Progress on stderr: a line rewritten in place on a terminal, nothing
-/// otherwise (the summary lines on stdout already tell a log what happened).
-class Progress {
+/// Each input's line as it finishes, flushed at once so that a log file or
+/// a scheduler's job output follows the batch; on a terminal, a progress
+/// count on stderr below the lines.
+class Lines {
  public:
-  Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled && ::isatty(2) && total > 1) {}
-  void finished(const std::string& name) {
-    const std::size_t done = ++done_;
-    if (!enabled_) return;
+  Lines(std::size_t total, bool progress) : total_(total), progress_(progress && ::isatty(2) && total > 1) {}
+  /// A finished input: `line` on stdout, or on stderr after "sherd: " when it failed.
+  void finished(const std::string& line, bool failed) {
     std::lock_guard lock(mutex_);
-    fmt::print(stderr, "\r\033[K[{}/{}] {}", done, total_, name);
-    if (done == total_) fmt::print(stderr, "\r\033[K");
-    std::fflush(stderr);
+    ++done_;
+    if (progress_) fmt::print(stderr, "\r\033[K");
+    std::FILE* stream = failed ? stderr : stdout;
+    fmt::print(stream, "{}{}\n", failed ? "sherd: " : "", line);
+    std::fflush(stream);
+    if (progress_ && done_ < total_) {
+      fmt::print(stderr, "[{}/{}]", done_, total_);
+      std::fflush(stderr);
+    }
   }
 
  private:
   std::size_t total_;
-  bool enabled_;
-  std::atomic<std::size_t> done_{0};
+  bool progress_;
+  std::size_t done_ = 0;
   std::mutex mutex_;
 };
 
@@ -136,42 +141,36 @@ void run(SegmentOptions& o) {
                  "segment its input again, or delete it\n",
                  set.string());
 
-  std::vector<std::string> lines(items.size());
+  Lines lines(items.size(), !o.quiet);
   std::vector<char> failed(items.size(), 0);
   for (std::size_t i = 0; i < items.size(); ++i)
     if (!items[i].problem.empty()) {
-      lines[i] = fmt::format("{}: {}", items[i].input.string(), items[i].problem);
       failed[i] = 1;
+      lines.finished(fmt::format("{}: {}", items[i].input.string(), items[i].problem), true);
     }
-  Progress progress(items.size(), !o.quiet);
   tbb::task_arena arena(static_cast<int>(std::max(1u, o.jobs)));
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t i) {
       const BatchItem& item = items[i];
       if (!item.problem.empty()) return;
+      std::string line;
       try {
-        lines[i] = run_one(item.input, item.results, params);
+        line = run_one(item.input, item.results, params);
       } catch (const Error& e) {
-        lines[i] = e.what();
+        line = e.what();
         failed[i] = 1;
       } catch (const std::exception& e) {
-        lines[i] = fmt::format("{}: internal error: {}", item.input.string(), e.what());
+        line = fmt::format("{}: internal error: {}", item.input.string(), e.what());
         failed[i] = 1;
       }
-      progress.finished(item.input.filename().string());
+      lines.finished(line, failed[i] != 0);
     });
   });
-  std::size_t failures = 0;
+  // The summary, in input order whatever order the inputs finished in.
   std::string not_segmented;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (failed[i]) {
-      ++failures;
-      fmt::print(stderr, "sherd: {}\n", lines[i]);
-      not_segmented += (not_segmented.empty() ? "" : ", ") + items[i].input.string();
-    } else {
-      fmt::print("{}\n", lines[i]);
-    }
-  }
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (failed[i]) not_segmented += (not_segmented.empty() ? "" : ", ") + items[i].input.string();
+  const std::size_t failures = static_cast<std::size_t>(std::count(failed.begin(), failed.end(), 1));
   if (items.size() > 1)
     fmt::print("{} of {} fragments segmented, results in {}{}\n", items.size() - failures, items.size(), o.outdir,
                failures ? "; not segmented: " + not_segmented : "");

@@ -10,6 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -309,6 +313,33 @@ TEST_F(Cli, AFileNameThatIsNotUtf8KeepsItsNameOnDiskAndAReadableJson) {
   EXPECT_EQ(files_in(dir_ / "out"), 3u);
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / (name + ".json")));
   EXPECT_EQ(report["input"], (dir_ / "in").string() + "/scherbe_\xef\xbf\xbd\xef\xbf\xbd.ply");  // U+FFFD twice
+}
+
+TEST_F(Cli, EachFragmentsLineIsPrintedAsItFinishesWithoutATerminal) {
+  const fs::path a = write_box("a.ply");
+  // The second input is a pipe that stays empty until a's line has come
+  // through sherd's stdout, itself a pipe: a line held back until the batch
+  // is done never comes, and the test feeds the pipe after 60 s to end it.
+  const fs::path later = dir_ / "in" / "later.ply";
+  ASSERT_EQ(::mkfifo(later.c_str(), 0600), 0);
+  const std::string command =
+      std::string(SHERD_CLI) + " segment " + a.string() + " " + later.string() + " -j 2 -o " + (dir_ / "out").string();
+  FILE* out = ::popen(command.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  std::string seen;
+  pollfd ready{::fileno(out), POLLIN, 0};
+  while (seen.find('\n') == std::string::npos && ::poll(&ready, 1, 60000) > 0) {
+    char buffer[4096];
+    const ::ssize_t got = ::read(::fileno(out), buffer, sizeof buffer);
+    if (got <= 0) break;
+    seen.append(buffer, static_cast<std::size_t>(got));
+  }
+  EXPECT_EQ(seen.rfind(a.string() + ": 6 faces", 0), 0u) << seen;
+  std::ofstream(later, std::ios::binary) << slurp(a);
+  char rest[4096];
+  while (std::fread(rest, 1, sizeof rest, out) > 0) {
+  }
+  EXPECT_EQ(::pclose(out), 0);
 }
 
 TEST_F(Cli, CalibrateSaysHowFarItHasCome) {
