@@ -97,8 +97,10 @@ EvalScores evaluate_files(const fs::path& truth_file, const fs::path& predicted_
                   flags(property(predicted, predicted_file, "edge")), params);
 }
 
+/// Writes `document`; bytes of file names that are not UTF-8 become U+FFFD.
 void write_json(const fs::path& path, const nlohmann::json& document) {
-  write_file_atomically(path, [&](std::ostream& out) { out << document.dump(2) << '\n'; });
+  const std::string text = document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  write_file_atomically(path, [&](std::ostream& out) { out << text << '\n'; });
 }
 
 /// A name as the manifest may give it ("dir/x.ply", "x.ply" or "x") → "x".

@@ -315,6 +315,16 @@ TEST_F(Cli, AFileNameThatIsNotUtf8KeepsItsNameOnDiskAndAReadableJson) {
   EXPECT_EQ(report["input"], (dir_ / "in").string() + "/scherbe_\xef\xbf\xbd\xef\xbf\xbd.ply");  // U+FFFD twice
 }
 
+TEST_F(Cli, EvalWritesItsJsonForAFileNameThatIsNotUtf8) {
+  write_labelled_box("scherbe_\xe9.ply");
+  const std::string in = (dir_ / "in").string(), out = (dir_ / "out").string();
+  ASSERT_EQ(sherd("segment " + in + " -o " + out).status, 0);
+  const CliRun r = sherd("eval " + in + " " + out + " --json " + (dir_ / "scores.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto scores = nlohmann::json::parse(slurp(dir_ / "scores.json"));
+  EXPECT_EQ(scores["fragments"][0]["name"], "scherbe_\xef\xbf\xbd");
+}
+
 TEST_F(Cli, EachFragmentsLineIsPrintedAsItFinishesWithoutATerminal) {
   const fs::path a = write_box("a.ply");
   // The second input is a pipe that stays empty until a's line has come
