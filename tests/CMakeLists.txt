@@ -25,3 +25,11 @@ foreach(source ${SHERD_TESTS})
   get_filename_component(name ${source} NAME_WE)
   sherd_test(${name})
 endforeach()
+
+# The real-scan tests say why they do not run and how to point them at the
+# scans: with SHERD_REAL_DATA naming a folder without them, they fail with
+# that line.
+add_test(NAME real_scans_say_where_to_find_the_scans COMMAND real_scans_test --gtest_filter=RealBrick.*)
+set_tests_properties(real_scans_say_where_to_find_the_scans PROPERTIES
+  ENVIRONMENT SHERD_REAL_DATA=${CMAKE_CURRENT_BINARY_DIR}/no-scans-here
+  PASS_REGULAR_EXPRESSION "SHERD_REAL_DATA=[^ ]*/no-scans-here holds no brick_part02\\.obj: .*set SHERD_REAL_DATA to the folder that holds them")

@@ -1,34 +1,53 @@
 // End to end on the real laser scans of ../shared/data/real/ (Huang et al.,
-// SIGGRAPH 2006), when that folder is there. They carry no labels, so the
-// tests check what holds without them: every face is one connected region,
-// runs repeat exactly, and the large smooth planar face of brick_part02
-// comes out as one original face.
+// SIGGRAPH 2006), or of the folder SHERD_REAL_DATA names, when they are
+// there. They carry no labels, so the tests check what holds without them:
+// every face is one connected region, runs repeat exactly, and the large
+// smooth planar face of brick_part02 comes out as one original face.
 #include "sherd/io/read_mesh.h"
 #include "sherd/pipeline.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <string>
 
 namespace sherd {
 namespace {
 
 namespace fs = std::filesystem;
 
+/// The folder of the scans: $SHERD_REAL_DATA, else ../shared/data/real.
 fs::path real_data() {
   if (const char* env = std::getenv("SHERD_REAL_DATA")) return env;
   return SHERD_REAL_DATA;
 }
 
-class RealScan : public ::testing::TestWithParam<const char*> {
+/// A test on the scan `name`: skipped, with a line that says why and how to
+/// point the tests at the scans, when the scan is not there; failed instead
+/// when SHERD_REAL_DATA names the folder, for the scans were asked for.
+class RealData : public ::testing::Test {
  protected:
-  void SetUp() override {
-    path_ = real_data() / GetParam();
-    if (!fs::exists(path_)) GTEST_SKIP() << path_ << " not found";
+  void require(const std::string& name) {
+    path_ = real_data() / name;
+    if (fs::exists(path_)) return;
+    const char* env = std::getenv("SHERD_REAL_DATA");
+    const std::string why = fmt::format(
+        "{}{} holds no {}: these tests need the scans of the SIGGRAPH 2006 \"3D puzzles\" (brick_part02.obj, "
+        "cake_part04.obj, head_part01.obj, venus_part02.obj; in this project's shared/data/real); set "
+        "SHERD_REAL_DATA to the folder that holds them",
+        env ? "SHERD_REAL_DATA=" : "", real_data().string(), name);
+    if (env) FAIL() << why;
+    GTEST_SKIP() << why;
   }
   fs::path path_;
+};
+
+class RealScan : public RealData, public ::testing::WithParamInterface<const char*> {
+ protected:
+  void SetUp() override { require(GetParam()); }
 };
 
 TEST_P(RealScan, EveryFaceIsOneConnectedRegion) {
@@ -70,10 +89,13 @@ INSTANTIATE_TEST_SUITE_P(Scans, RealScan,
                          ::testing::Values("brick_part02.obj", "cake_part04.obj", "head_part01.obj",
                                            "venus_part02.obj"));
 
-TEST(RealBrick, LargePlanarFaceIsOneOriginalFace) {
-  const fs::path path = real_data() / "brick_part02.obj";
-  if (!fs::exists(path)) GTEST_SKIP() << path << " not found";
-  const LoadedMesh in = read_mesh(path);
+class RealBrick : public RealData {
+ protected:
+  void SetUp() override { require("brick_part02.obj"); }
+};
+
+TEST_F(RealBrick, LargePlanarFaceIsOneOriginalFace) {
+  const LoadedMesh in = read_mesh(path_);
   const Csr neighbours = vertex_neighbours(in.mesh);
   const double l = mean_edge_length(in.mesh, neighbours);
   // The plane was found once by RANSAC on the raw vertices (3000 trials,
