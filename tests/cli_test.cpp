@@ -441,5 +441,46 @@ TEST_F(BadInput, MissingFile) {
   EXPECT_EQ(files_in(dir_ / "out"), 0u);
 }
 
+TEST_F(Cli, AMessyCampaignComesOutWhole) {
+  // What a lab's campaign folder looks like: trenches and boxes in
+  // subfolders, the same file name in two of them, one scan in two formats,
+  // a name from an old Windows archive, Finder's litter, a scan moved away
+  // under its link, a copy cut short; the results go inside it, twice.
+  write_box("trenchA/frag.ply");
+  write("trenchA/frag.obj", kTriangle);
+  write_box("trenchB/frag.ply");
+  write_box("trenchB/box 3/scherbe_\xe9\xfc.ply");
+  write(".DS_Store", "\x00\x00\x00\x01Bud1");
+  write("trenchA/._frag.ply", "\x00\x05\x16\x07 resource fork");
+  write(".trash/old.obj", "v 0 0 0\n");
+  fs::create_symlink(dir_ / "elsewhere" / "gone.ply", dir_ / "in" / "trenchB" / "gone.ply");
+  write("trenchB/cut.ply", binary_ply_header(100, 50) + std::string(40, '\0'));
+  const fs::path results = dir_ / "in" / "results";
+  const std::string command = "segment " + (dir_ / "in").string() + " -j 2 -o " + results.string();
+  for (int run = 0; run < 2; ++run) {
+    const CliRun r = sherd(command);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("trenchB/gone.ply: dangling link"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("trenchB/cut.ply: truncated"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    const std::string in = (dir_ / "in").string();
+    EXPECT_NE(r.out.find("4 of 6 fragments segmented, results in " + results.string() + "; not segmented: " + in +
+                         "/trenchB/cut.ply, " + in + "/trenchB/gone.ply\n"),
+              std::string::npos)
+        << r.out;
+    std::vector<std::string> written;
+    for (const auto& entry : fs::recursive_directory_iterator(results))
+      if (entry.is_regular_file()) written.push_back(fs::relative(entry.path(), results).string());
+    std::sort(written.begin(), written.end());
+    const std::vector<std::string> expected = {
+        "trenchA/frag.obj.edges.obj", "trenchA/frag.obj.json", "trenchA/frag.obj.segmented.ply",
+        "trenchA/frag.ply.edges.obj", "trenchA/frag.ply.json", "trenchA/frag.ply.segmented.ply",
+        "trenchB/box 3/scherbe_\xe9\xfc.edges.obj", "trenchB/box 3/scherbe_\xe9\xfc.json",
+        "trenchB/box 3/scherbe_\xe9\xfc.segmented.ply", "trenchB/frag.edges.obj", "trenchB/frag.json",
+        "trenchB/frag.segmented.ply"};
+    EXPECT_EQ(written, expected) << "run " << run;
+  }
+}
+
 }  // namespace
 }  // namespace sherd
