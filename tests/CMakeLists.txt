@@ -9,6 +9,7 @@ function(sherd_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SHERD_CLI="$<TARGET_FILE:sherd_cli>"
+    SHERD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SHERD_REAL_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real")
   # Ground-truth tests (synthetic fragments, evaluation, calibration) also
   # need the generator library; the core tests do not link OpenVDB.

@@ -1,8 +1,9 @@
 // End to end on the real laser scans of ../shared/data/real/ (Huang et al.,
 // SIGGRAPH 2006), or of the folder SHERD_REAL_DATA names, when they are
 // there. They carry no labels, so the tests check what holds without them:
-// every face is one connected region, runs repeat exactly, and the large
-// smooth planar face of brick_part02 comes out as one original face.
+// every face is one connected region, runs repeat exactly, the large
+// smooth planar face of brick_part02 comes out as one original face, and
+// the README shows the line sherd prints for it.
 #include "sherd/io/read_mesh.h"
 #include "sherd/pipeline.h"
 
@@ -11,7 +12,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <regex>
 #include <string>
 
 namespace sherd {
@@ -127,6 +130,27 @@ TEST_F(RealBrick, LargePlanarFaceIsOneOriginalFace) {
   std::size_t face_size = 0;
   for (std::int32_t f : r.labels.face_of_vertex) face_size += f == best->first;
   EXPECT_LT(face_size, 1.3 * 1756);
+}
+
+TEST_F(RealBrick, ReadmeShowsTheLineSegmentPrintsForIt) {
+  // README's "Segmenting your scans" shows what `sherd segment
+  // brick_part02.obj` prints, timing aside.
+  std::ifstream readme(SHERD_SOURCE_DIR "/README.md");
+  std::string shown;
+  for (std::string line; std::getline(readme, line) && shown.empty();)
+    if (line.starts_with("brick_part02.obj: ")) shown = line;
+  ASSERT_FALSE(shown.empty()) << "README.md has no example line for brick_part02.obj";
+  const fs::path out = fs::temp_directory_path() / "sherd-readme-line";
+  const std::string command = "cd '" + real_data().string() + "' && " + SHERD_CLI + " segment brick_part02.obj -o '" +
+                              out.string() + "' > '" + out.string() + ".txt'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream printed_file(out.string() + ".txt");
+  std::string printed;
+  std::getline(printed_file, printed);
+  fs::remove_all(out);
+  fs::remove(out.string() + ".txt");
+  const std::regex seconds(", [0-9.]+ s");
+  EXPECT_EQ(std::regex_replace(printed, seconds, ", T s"), std::regex_replace(shown, seconds, ", T s"));
 }
 
 }  // namespace
