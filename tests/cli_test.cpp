@@ -6,9 +6,15 @@
 
 #include "shapes.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,15 +51,31 @@ class Cli : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
+  /// Writes in/`name` (its folders created).
   fs::path write(const std::string& name, const std::string& bytes) {
     const fs::path p = dir_ / "in" / name;
+    fs::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << bytes;
     return p;
   }
   fs::path write_box(const std::string& name) {
     auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0);
     const fs::path p = dir_ / "in" / name;
+    fs::create_directories(p.parent_path());
     write_ply(p, builder.mesh(), {});
+    return p;
+  }
+  /// The box with its true faces: vertex properties gt_facet (its side) and
+  /// gt_fracture (1 on the rough top).
+  fs::path write_labelled_box(const std::string& name) {
+    auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.05, 1.0);
+    std::vector<std::int32_t> facet(builder.patch_of_vertex().begin(), builder.patch_of_vertex().end());
+    std::vector<std::uint8_t> fracture(facet.size());
+    for (std::size_t v = 0; v < facet.size(); ++v) fracture[v] = facet[v] == 1;
+    const std::vector<PlyVertexProperty> labels = {{"gt_facet", std::span<const std::int32_t>(facet)},
+                                                   {"gt_fracture", std::span<const std::uint8_t>(fracture)}};
+    const fs::path p = dir_ / "in" / name;
+    write_ply(p, builder.mesh(), labels);
     return p;
   }
   std::size_t files_in(const fs::path& d) {
@@ -179,6 +201,202 @@ TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
   EXPECT_EQ(report["summary"]["faces"], 1);
 }
 
+constexpr const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+TEST_F(Cli, SameNamesFromTwoFoldersAreRefusedBeforeAnyWorkNotOverwritten) {
+  const fs::path a = write_box("trenchA/frag.ply"), b = write_box("trenchB/frag.ply"), c = write_box("c.ply");
+  const CliRun r = sherd("segment " + a.string() + " " + b.string() + " " + c.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  // Each refused input names the other; the third goes on.
+  EXPECT_NE(r.err.find(a.string() + ": not segmented: its results " + (dir_ / "out" / "frag").string() +
+                       ".* would overwrite those of " + b.string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(b.string() + ": not segmented"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 of 3 fragments segmented"), std::string::npos) << r.out;
+  EXPECT_EQ(files_in(dir_ / "out"), 3u);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "c.json"));
+}
+
+TEST_F(Cli, AFolderIsWalkedWithItsSubfoldersMirroredUnderTheOutput) {
+  write_box("trenchA/frag.ply");
+  write_box("trenchB/frag.ply");
+  write_box("trenchB/box 3/frag.ply");
+  write("notes.txt", "not a mesh\n");
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3 of 3 fragments segmented"), std::string::npos) << r.out;
+  for (const char* sub : {"trenchA", "trenchB", "trenchB/box 3"}) {
+    EXPECT_EQ(files_in(dir_ / "out" / sub), std::string(sub) == "trenchB" ? 4u : 3u) << sub;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "out" / sub / "frag.json"));
+    EXPECT_EQ(report["input"], (dir_ / "in" / sub / "frag.ply").string());
+  }
+}
+
+TEST_F(Cli, OneScanInTwoFormatsGetsTwoResultSetsNamedWithTheirExtension) {
+  write("frag.obj", kTriangle);
+  write_box("frag.ply");
+  write_box("other.ply");
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 9u);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "out" / "frag.obj.json"))["mesh"]["vertices"], 3);
+  EXPECT_GT(nlohmann::json::parse(slurp(dir_ / "out" / "frag.ply.json"))["mesh"]["vertices"], 1000);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "frag.ply.segmented.ply"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "other.json"));  // no clash, the usual name
+}
+
+TEST_F(Cli, AFolderWalkSkipsHiddenFilesForksAndItsOwnResults) {
+  write_box("frag.ply");
+  write(".hidden.ply", "not a mesh");
+  write("._frag.ply", "\x00\x05\x16\x07 macOS resource fork");
+  write(".git/x.obj", "not a mesh");
+  const std::string in = (dir_ / "in").string();
+  // Results into the input folder, twice: the second run reads only frag.ply.
+  CliRun r = sherd("segment " + in + " -o " + in);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = sherd("segment " + in + " -o " + in);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "in" / "frag.segmented.segmented.ply"));
+  EXPECT_EQ(files_in(dir_ / "in"), 7u);  // frag.ply, its 3 results, the hidden file, the fork and .git
+}
+
+TEST_F(Cli, AMissingPathOrADanglingLinkStopsOnlyItself) {
+  const fs::path a = write_box("a.ply");
+  fs::create_symlink(dir_ / "in" / "moved.ply", dir_ / "in" / "link.ply");
+  write_box("folder/b.ply");
+  fs::create_symlink(dir_ / "gone.obj", dir_ / "in" / "folder" / "gone.obj");
+  const CliRun r = sherd("segment " + (dir_ / "in" / "absent.ply").string() + " " + a.string() + " " +
+                         (dir_ / "in" / "link.ply").string() + " " + (dir_ / "in" / "folder").string() + " -o " +
+                         (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("absent.ply: no such file or folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("link.ply: dangling link (to " + (dir_ / "in" / "moved.ply").string()), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("gone.obj: dangling link"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
+  EXPECT_NE(r.out.find("2 of 5 fragments segmented"), std::string::npos) << r.out;
+  EXPECT_EQ(files_in(dir_ / "out"), 6u);
+}
+
+TEST_F(Cli, AResultSetThatCannotBeWrittenWholeIsRemovedWithItsEarlierJson) {
+  const fs::path in = write_box("frag.ply");
+  fs::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "out" / "frag.json") << "{}\n";  // from an earlier run
+  fs::create_directories(dir_ / "out" / "frag.edges.obj");  // the OBJ cannot take its place
+  const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("frag.edges.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "frag.segmented.ply"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "frag.json"));
+}
+
+TEST_F(Cli, AnIncompleteResultSetFromAnEarlierRunIsReported) {
+  const fs::path in = write_box("frag.ply");
+  fs::create_directories(dir_ / "out" / "sub");
+  std::ofstream(dir_ / "out" / "sub" / "old.segmented.ply") << "ply\n";
+  std::ofstream(dir_ / "out" / "whole.segmented.ply") << "ply\n";
+  std::ofstream(dir_ / "out" / "whole.json") << "{}\n";
+  const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "sherd: warning: " + (dir_ / "out" / "sub" / "old").string() +
+                       ".*: incomplete result set from an earlier run (its .json is missing); segment its input "
+                       "again, or delete it\n");
+}
+
+TEST_F(Cli, AFileNameThatIsNotUtf8KeepsItsNameOnDiskAndAReadableJson) {
+  const std::string name = "scherbe_\xe9\xfc";
+  const fs::path in = write_box(name + ".ply");
+  const CliRun r = sherd("segment '" + in.string() + "' -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(dir_ / "out"), 3u);
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / (name + ".json")));
+  EXPECT_EQ(report["input"], (dir_ / "in").string() + "/scherbe_\xef\xbf\xbd\xef\xbf\xbd.ply");  // U+FFFD twice
+}
+
+TEST_F(Cli, EvalWritesItsJsonForAFileNameThatIsNotUtf8) {
+  write_labelled_box("scherbe_\xe9.ply");
+  const std::string in = (dir_ / "in").string(), out = (dir_ / "out").string();
+  ASSERT_EQ(sherd("segment " + in + " -o " + out).status, 0);
+  const CliRun r = sherd("eval " + in + " " + out + " --json " + (dir_ / "scores.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto scores = nlohmann::json::parse(slurp(dir_ / "scores.json"));
+  EXPECT_EQ(scores["fragments"][0]["name"], "scherbe_\xef\xbf\xbd");
+}
+
+TEST_F(Cli, EachFragmentsLineIsPrintedAsItFinishesWithoutATerminal) {
+  const fs::path a = write_box("a.ply");
+  // The second input is a pipe that stays empty until a's line has come
+  // through sherd's stdout, itself a pipe: a line held back until the batch
+  // is done never comes, and the test feeds the pipe after 60 s to end it.
+  const fs::path later = dir_ / "in" / "later.ply";
+  ASSERT_EQ(::mkfifo(later.c_str(), 0600), 0);
+  const std::string command =
+      std::string(SHERD_CLI) + " segment " + a.string() + " " + later.string() + " -j 2 -o " + (dir_ / "out").string();
+  FILE* out = ::popen(command.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  std::string seen;
+  pollfd ready{::fileno(out), POLLIN, 0};
+  while (seen.find('\n') == std::string::npos && ::poll(&ready, 1, 60000) > 0) {
+    char buffer[4096];
+    const ::ssize_t got = ::read(::fileno(out), buffer, sizeof buffer);
+    if (got <= 0) break;
+    seen.append(buffer, static_cast<std::size_t>(got));
+  }
+  EXPECT_EQ(seen.rfind(a.string() + ": 6 faces", 0), 0u) << seen;
+  std::ofstream(later, std::ios::binary) << slurp(a);
+  char rest[4096];
+  while (std::fread(rest, 1, sizeof rest, out) > 0) {
+  }
+  EXPECT_EQ(::pclose(out), 0);
+}
+
+TEST_F(Cli, CalibrateSaysHowFarItHasCome) {
+  write_labelled_box("labelled.ply");
+  const CliRun r = sherd("calibrate " + (dir_ / "in" / "labelled.ply").string() + " --rounds 1 -o " +
+                         (dir_ / "tuned.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("calibrating on 1 fragments: up to 1 rounds of 63 evaluations\n"), std::string::npos) << r.err;
+  for (const char* axis : {"fit_threshold", "roughness_threshold", "tau", "beta", "gamma", "rho", "omega"})
+    EXPECT_NE(r.err.find(fmt::format("round 1, {}: best ", axis)), std::string::npos) << axis << "\n" << r.err;
+  EXPECT_NE(r.err.find("(objective "), std::string::npos);
+  EXPECT_NE(r.err.find("; 63 evaluations done\n"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, AMistypedSubcommandOrFlagIsNamed) {
+  CliRun r = sherd("segmnt x.ply -o out");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.err, "sherd: unknown subcommand 'segmnt' (did you mean segment?); the subcommands are segment, synth, "
+                   "eval, calibrate\n");
+  const fs::path in = write_box("frag.ply");
+  r = sherd("segment " + in.string() + " --betta 9 -o " + (dir_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.err, "sherd: unknown flag --betta (did you mean --beta?); sherd segment --help lists the flags\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Cli, AWeakSplitSaysWhatToDoWithoutLabelledFragments) {
+  // Every side noisy, the largest two at the middle amplitude and the
+  // others a step below and above it: one population of roughness, no clear
+  // split (separability 0.65 with this seed).
+  std::mt19937 random(6);
+  std::uniform_real_distribution<float> unit(-1, 1);
+  const std::array<float, 6> level = {0, 0, -0.5f, 0.5f, -1, 1};
+  auto builder = test::box(1.0, 0.8, 0.5, 0.04, [&](int side, const Vec3& p) {
+    const float x = unit(random), y = unit(random), z = unit(random);
+    return Vec3(p + 0.015f * std::pow(3.0f, level[side]) * Vec3(x, y, z));
+  });
+  write_ply(dir_ / "in" / "noisy.ply", builder.mesh(), {});
+  const CliRun r = sherd("segment " + (dir_ / "in" / "noisy.ply").string() + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_NE(r.out.find("warning: weak roughness split"), std::string::npos) << r.out;
+  for (const char* advice : {"too smooth to tell from the surface at this mesh resolution",
+                             "histogram of fit_residual in the .segmented.ply", "give --fit-threshold between them",
+                             "(automatic: 0.000"})
+    EXPECT_NE(r.out.find(advice), std::string::npos) << advice << "\n" << r.out;
+}
+
 /// One bad input: the run fails, stderr is one line naming the file and
 /// containing `problem`, and nothing is left in the output folder.
 void expect_rejected(Cli& cli, const CliRun& r, const std::string& file, const std::string& problem) {
@@ -221,6 +439,47 @@ TEST_F(BadInput, MissingFile) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("absent.ply"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir_ / "out"), 0u);
+}
+
+TEST_F(Cli, AMessyCampaignComesOutWhole) {
+  // What a lab's campaign folder looks like: trenches and boxes in
+  // subfolders, the same file name in two of them, one scan in two formats,
+  // a name from an old Windows archive, Finder's litter, a scan moved away
+  // under its link, a copy cut short; the results go inside it, twice.
+  write_box("trenchA/frag.ply");
+  write("trenchA/frag.obj", kTriangle);
+  write_box("trenchB/frag.ply");
+  write_box("trenchB/box 3/scherbe_\xe9\xfc.ply");
+  write(".DS_Store", "\x00\x00\x00\x01Bud1");
+  write("trenchA/._frag.ply", "\x00\x05\x16\x07 resource fork");
+  write(".trash/old.obj", "v 0 0 0\n");
+  fs::create_symlink(dir_ / "elsewhere" / "gone.ply", dir_ / "in" / "trenchB" / "gone.ply");
+  write("trenchB/cut.ply", binary_ply_header(100, 50) + std::string(40, '\0'));
+  const fs::path results = dir_ / "in" / "results";
+  const std::string command = "segment " + (dir_ / "in").string() + " -j 2 -o " + results.string();
+  for (int run = 0; run < 2; ++run) {
+    const CliRun r = sherd(command);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("trenchB/gone.ply: dangling link"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("trenchB/cut.ply: truncated"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    const std::string in = (dir_ / "in").string();
+    EXPECT_NE(r.out.find("4 of 6 fragments segmented, results in " + results.string() + "; not segmented: " + in +
+                         "/trenchB/cut.ply, " + in + "/trenchB/gone.ply\n"),
+              std::string::npos)
+        << r.out;
+    std::vector<std::string> written;
+    for (const auto& entry : fs::recursive_directory_iterator(results))
+      if (entry.is_regular_file()) written.push_back(fs::relative(entry.path(), results).string());
+    std::sort(written.begin(), written.end());
+    const std::vector<std::string> expected = {
+        "trenchA/frag.obj.edges.obj", "trenchA/frag.obj.json", "trenchA/frag.obj.segmented.ply",
+        "trenchA/frag.ply.edges.obj", "trenchA/frag.ply.json", "trenchA/frag.ply.segmented.ply",
+        "trenchB/box 3/scherbe_\xe9\xfc.edges.obj", "trenchB/box 3/scherbe_\xe9\xfc.json",
+        "trenchB/box 3/scherbe_\xe9\xfc.segmented.ply", "trenchB/frag.edges.obj", "trenchB/frag.json",
+        "trenchB/frag.segmented.ply"};
+    EXPECT_EQ(written, expected) << "run " << run;
+  }
 }
 
 }  // namespace
