@@ -5,6 +5,9 @@ option(SHERD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHERD_BUILD_BENCH "Build the benchmarks in bench/" OFF)
 option(SHERD_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SHERD_WERROR "Treat warnings as errors" OFF)
+set(SHERD_VIEWER AUTO CACHE STRING
+    "Bundle the 3D viewer of `sherd segment --html` (needs web/node_modules, from scripts/setup.sh): AUTO, ON or OFF")
+set_property(CACHE SHERD_VIEWER PROPERTY STRINGS AUTO ON OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -16,6 +19,13 @@ find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The pictures (render_png.h): PNG via libpng, text via FreeType with the
+# DejaVu fonts of fonts-dejavu-core.
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Freetype REQUIRED)
+find_path(SHERD_FONT_DIR DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED
+          DOC "folder of DejaVuSans.ttf and DejaVuSans-Bold.ttf, the pictures' fonts")
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 
@@ -34,7 +44,9 @@ target_compile_features(sherd_core PUBLIC cxx_std_20)
 target_include_directories(sherd_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(sherd_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
-                      $<BUILD_INTERFACE:sherd_warnings>)
+                      PNG::PNG ZLIB::ZLIB Freetype::Freetype $<BUILD_INTERFACE:sherd_warnings>)
+target_compile_definitions(sherd_core PRIVATE SHERD_FONT_DIR="${SHERD_FONT_DIR}")
+include(cmake/viewer.cmake)
 
 # Ground truth. The evaluator and calibration (no extra dependencies) are in
 # sherd_eval; the synthetic fragment generator, the only user of OpenVDB, is

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything sherd needs to build, test, benchmark and fuzz, from
-# Debian 12 packages only. Idempotent: packages already present are skipped.
+# Debian 12 packages, and the 3D viewer's npm packages (web/package-lock.json:
+# three.js, esbuild, and playwright-core + pngjs for the browser test) from
+# the npm registry. Idempotent: what is already present is skipped.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -8,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
   libopenvdb-dev libboost-iostreams-dev
   clang libclang-rt-14-dev
+  libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
+  nodejs chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -19,4 +23,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# npm: Debian's package, unless a Node.js that brings its own is installed.
+if ! command -v npm >/dev/null; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+# The viewer's packages, exactly as locked; again only when the lock changed.
+web="$(dirname "$0")/../web"
+if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
 fi
