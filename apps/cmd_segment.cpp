@@ -8,6 +8,8 @@
 #include "sherd/errors.h"
 #include "sherd/io/params_json.h"
 #include "sherd/io/read_mesh.h"
+#include "sherd/io/write_html.h"
+#include "sherd/io/write_pictures.h"
 #include "sherd/io/write_result.h"
 #include "sherd/pipeline.h"
 
@@ -36,6 +38,9 @@ struct SegmentOptions {
   std::map<std::string, std::string> thresholds;  ///< flag values: a number or "auto"
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool quiet = false;
+  bool render = false;          ///< also NAME.png
+  int render_size = 1600;
+  bool html = false;            ///< also NAME.html
   SegmentParams flags;          ///< values of the per-parameter flags
   CLI::App* command = nullptr;  ///< to ask which flags were given
 };
@@ -96,7 +101,10 @@ class Progress {
 };
 
 /// Processes one input; returns its summary line. Throws sherd::Error.
-std::string run_one(const fs::path& input, const fs::path& outdir, const SegmentParams& params) {
+/// With `entry`, also writes the thumbnail of the batch index and fills
+/// the entry.
+std::string run_one(const fs::path& input, const fs::path& outdir, const SegmentParams& params,
+                    const SegmentOptions& o, IndexEntry* entry) {
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -107,6 +115,12 @@ std::string run_one(const fs::path& input, const fs::path& outdir, const Segment
   ResultContext context{input, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_result(outdir, loaded.mesh, result, context);
+  if (o.render || o.html) {
+    IndexEntry pictures = write_pictures(outdir, loaded.mesh, result, context,
+                                         {.png = o.render, .render = {.width = o.render_size}, .html = o.html,
+                                          .thumbnail = entry != nullptr});
+    if (entry) *entry = std::move(pictures);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t fracture = 0;
   for (auto f : result.fracture) fracture += f;
@@ -142,7 +156,12 @@ void run(SegmentOptions& o) {
     }
   });
   validate(params);
+  if (o.html) require_html_viewer();
   const auto files = expand_inputs(o.inputs);
+  // Pictures of several fragments get an index page.
+  const bool index = (o.render || o.html) && (files.size() > 1 || std::any_of(o.inputs.begin(), o.inputs.end(),
+                                                                               [](const auto& in) { return fs::is_directory(in); }));
+  std::vector<IndexEntry> entries(index ? files.size() : 0);
   std::error_code ec;
   fs::create_directories(o.outdir, ec);
   if (ec || !fs::is_directory(o.outdir)) throw IoError(o.outdir, "cannot create output folder: " + ec.message());
@@ -155,7 +174,7 @@ void run(SegmentOptions& o) {
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
       try {
-        lines[i] = run_one(files[i], o.outdir, params);
+        lines[i] = run_one(files[i], o.outdir, params, o, index ? &entries[i] : nullptr);
       } catch (const Error& e) {
         lines[i] = e.what();
         failed[i] = 1;
@@ -171,10 +190,12 @@ void run(SegmentOptions& o) {
     if (failed[i]) {
       ++failures;
       fmt::print(stderr, "sherd: {}\n", lines[i]);
+      if (index) entries[i] = failed_entry(files[i], lines[i]);
     } else {
       fmt::print("{}\n", lines[i]);
     }
   }
+  if (index) write_index(o.outdir, entries);
   if (files.size() > 1)
     fmt::print("{} of {} fragments segmented, results in {}\n", files.size() - failures, files.size(), o.outdir);
   if (failures) exit_status = 1;
@@ -197,6 +218,13 @@ void add_segment_command(CLI::App& app) {
                   "JSON file of parameters (from sherd calibrate or a previous NAME.json); flags given override it")
       ->check(CLI::ExistingFile);
   cmd->add_flag("-q,--quiet", options->quiet, "no progress display on stderr");
+  cmd->add_flag("--render", options->render,
+                "also write NAME.png: six shaded views, legend and roughness plot (several inputs: index.html too)");
+  cmd->add_option("--render-size", options->render_size, "width of NAME.png in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(400, 8000));
+  cmd->add_flag("--html", options->html,
+                "also write NAME.html: the fragment in 3D, one file that opens offline (several inputs: index.html too)");
   for_each_threshold(options->flags, [&](const char* name, const RoughThresholdParams&, const char* help) {
     options->thresholds[name] = "auto";
     cmd->add_option(flag_name(name), options->thresholds[name], help)->capture_default_str();

@@ -13,3 +13,9 @@ set_target_properties(sherd_bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_executable(sherd_bench_subdivide subdivide.cpp)
 target_link_libraries(sherd_bench_subdivide PRIVATE sherd::sherd fmt::fmt sherd_warnings)
 set_target_properties(sherd_bench_subdivide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Speed of the pictures (--render, --html) on one mesh, with the allocator
+# set up as the CLI sets it (huge pages, memory kept after free).
+add_executable(sherd_bench_render render.cpp ../apps/huge_pages.cpp)
+target_link_libraries(sherd_bench_render PRIVATE sherd::sherd fmt::fmt sherd_warnings)
+set_target_properties(sherd_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -16,6 +16,8 @@ function(sherd_test name)
     target_link_libraries(${name} PRIVATE sherd_synth)
   elseif(name MATCHES "^(eval|calibrate|quality)_")
     target_link_libraries(${name} PRIVATE sherd_eval)
+  elseif(name MATCHES "^render_")
+    target_link_libraries(${name} PRIVATE PNG::PNG)  # reads the PNG back
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -25,3 +27,20 @@ foreach(source ${SHERD_TESTS})
   get_filename_component(name ${source} NAME_WE)
   sherd_test(${name})
 endforeach()
+
+# The page of `sherd segment --html` in headless Chromium (web/test/): it
+# draws offline, is not blank, and its switches change it.
+if(SHERD_HAS_VIEWER)
+  find_program(SHERD_NODE node)
+  find_program(SHERD_CHROMIUM NAMES chromium chromium-browser)
+  if(SHERD_NODE AND SHERD_CHROMIUM)
+    add_test(NAME viewer_page_in_chromium
+             COMMAND ${SHERD_NODE} ${CMAKE_SOURCE_DIR}/web/test/viewer_test.mjs $<TARGET_FILE:sherd_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/viewer_test ${SHERD_CHROMIUM})
+    set_tests_properties(viewer_page_in_chromium PROPERTIES TIMEOUT 180)
+  elseif(SHERD_VIEWER STREQUAL "ON")
+    message(FATAL_ERROR "SHERD_VIEWER=ON needs node and chromium for its browser test (scripts/setup.sh)")
+  else()
+    message(WARNING "node or chromium missing: the viewer's browser test is skipped")
+  endif()
+endif()

@@ -276,7 +276,9 @@ void draw_plot(Image& image, text::Fonts& fonts, const Layout& L, int x, int y, 
     height[b] += j.face_vertices[f] / std::max(total, 1.0);
   }
   const double top_share = std::max(1e-9, *std::max_element(height.begin(), height.end()));
-  const double y_per_share = (base - top) / top_share;
+  // Bars and curve stay below the rows of threshold labels.
+  const int bars_top = top + L.px(40);
+  const double y_per_share = (base - bars_top) / top_share;
 
   // All interior points, as a curve normalised to the plot's height.
   if (!points.empty()) {
@@ -286,7 +288,7 @@ void draw_plot(Image& image, text::Fonts& fonts, const Layout& L, int x, int y, 
     const double most = std::max(1.0, *std::max_element(count.begin(), count.end()));
     double px = to_x(lo), py = base;
     for (int b = 0; b < curve_bins; ++b) {
-      const double nx = to_x(lo + (b + 0.5) * (hi - lo) / curve_bins), ny = base - count[b] / most * (base - top);
+      const double nx = to_x(lo + (b + 0.5) * (hi - lo) / curve_bins), ny = base - count[b] / most * (base - bars_top);
       draw_segment(image, px, py, nx, ny, Rgb{110, 116, 126}, L.f * 2);
       px = nx, py = ny;
     }
@@ -315,19 +317,26 @@ void draw_plot(Image& image, text::Fonts& fonts, const Layout& L, int x, int y, 
   }
   fonts.draw(image, left, base + L.px(38), fmt::format("{} (log scale)", j.measure), small, dim_colour);
   const std::string top_label = fmt::format("{:.0f} %", 100 * top_share);
-  fonts.draw(image, left - L.px(8) - fonts.width(top_label, small), top + L.px(10), top_label, small, dim_colour);
+  fonts.draw(image, left - L.px(8) - fonts.width(top_label, small), bars_top + L.px(5), top_label, small, dim_colour);
+  fill_rect(image, left - L.px(5), bars_top, L.px(5), std::max(1, L.px(1.5)), dim_colour);
   fonts.draw(image, left - L.px(8) - fonts.width("0", small), base, "0", small, dim_colour);
   const std::string caption = "bars: faces, in their colours, height = share of the vertices; grey: all interior points";
   fonts.draw(image, right - fonts.width(caption, small), base + L.px(38), caption, small, dim_colour);
 
-  // Thresholds.
+  // Thresholds: lines first, then their labels on a patch of background.
+  struct Label {
+    int x, y, w;
+    std::string text;
+    Rgb colour;
+  };
+  std::vector<Label> labels;
   const auto mark = [&](double value, const std::string& label, Rgb c, double dash, int row) {
     const double mx = to_x(lg(value));
     if (mx < left || mx > right) return;
     draw_segment(image, mx, top - L.px(4), mx, base, c, L.f * 2.5, dash);
     const int tw = fonts.width(label, small);
     const int lx = mx + L.px(6) + tw < right ? static_cast<int>(mx) + L.px(6) : static_cast<int>(mx) - L.px(6) - tw;
-    fonts.draw(image, lx, top + L.px(4) + row * L.px(18), label, small, c);
+    labels.push_back({lx, top + L.px(4) + row * L.px(18), tw, label, c});
   };
   if (j.threshold.automatic && std::abs(j.threshold.otsu - j.threshold.value) > 1e-12 * j.threshold.value &&
       j.threshold.otsu > 0)
@@ -335,6 +344,10 @@ void draw_plot(Image& image, text::Fonts& fonts, const Layout& L, int x, int y, 
   if (j.patch_factor > 0) mark(j.patch_factor * threshold, fmt::format("rough patches > {}×", number(j.patch_factor)), Rgb{200, 200, 200}, L.f * 7, 1);
   mark(threshold, fmt::format("{} = {}{}", j.symbol, number(threshold), j.threshold.weak ? " — weak split" : ""),
        j.threshold.weak ? amber : Rgb{255, 255, 255}, 0, 0);
+  for (const Label& label : labels) {
+    fill_rect(image, label.x - L.px(3), label.y - L.px(13), label.w + L.px(6), L.px(17), tile_background);
+    fonts.draw(image, label.x, label.y, label.text, small, label.colour);
+  }
 }
 
 /// The legend: colour keys, counts, fracture share, thresholds, scale bar.
@@ -485,7 +498,7 @@ RenderedSheet render_sheet(const PictureMesh& picture, const Mesh& mesh, const S
     fonts.draw(image, L.pad + L.px(12), by + L.px(21), "⚠ warning: " + r.warnings[k], L.px(16), amber);
   }
 
-  const int legend_w = (width - 3 * L.pad) * 9 / 20;
+  const int legend_w = (width - 3 * L.pad) / 2;
   draw_legend(image, fonts, L, L.pad, bottom_y, legend_w, L.bottom, mesh, r, c, picture, sheet.views[0].scale);
   draw_plot(image, fonts, L, 2 * L.pad + legend_w, bottom_y, width - 3 * L.pad - legend_w, L.bottom, r, picture);
   return sheet;
