@@ -320,8 +320,14 @@ void draw_plot(Image& image, text::Fonts& fonts, const Layout& L, int x, int y, 
   fonts.draw(image, left - L.px(8) - fonts.width(top_label, small), bars_top + L.px(5), top_label, small, dim_colour);
   fill_rect(image, left - L.px(5), bars_top, L.px(5), std::max(1, L.px(1.5)), dim_colour);
   fonts.draw(image, left - L.px(8) - fonts.width("0", small), base, "0", small, dim_colour);
-  const std::string caption = "bars: faces, in their colours, height = share of the vertices; grey: all interior points";
-  fonts.draw(image, right - fonts.width(caption, small), base + L.px(38), caption, small, dim_colour);
+  // The key on the right of the axis label, as long as it fits.
+  const int room = right - left - fonts.width(j.measure + " (log scale)", small) - L.px(20);
+  for (const char* caption : {"bars: faces in their colours, height = share of the vertices; grey: all interior points",
+                              "bars: faces, height = share of vertices; grey: interior points", "grey: interior points"})
+    if (fonts.width(caption, small) <= room) {
+      fonts.draw(image, right - fonts.width(caption, small), base + L.px(38), caption, small, dim_colour);
+      break;
+    }
 
   // Thresholds: lines first, then their labels on a patch of background.
   struct Label {
