@@ -11,6 +11,8 @@
 #include "sherd/errors.h"
 #include "sherd/io/params_json.h"
 #include "sherd/io/read_mesh.h"
+#include "sherd/io/write_html.h"
+#include "sherd/io/write_pictures.h"
 #include "sherd/io/write_result.h"
 #include "sherd/pipeline.h"
 
@@ -38,6 +40,9 @@ struct SegmentOptions {
   std::map<std::string, std::string> thresholds;  ///< flag values: a number or "auto"
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool quiet = false;
+  bool render = false;          ///< also NAME.png
+  int render_size = 1600;
+  bool html = false;            ///< also NAME.html
   SegmentParams flags;          ///< values of the per-parameter flags
   CLI::App* command = nullptr;  ///< to ask which flags were given
 };
@@ -85,7 +90,10 @@ void make_folder(const fs::path& folder) {
 }
 
 /// Processes one input; returns its summary line. Throws sherd::Error.
-std::string run_one(const fs::path& input, const fs::path& results, const SegmentParams& params) {
+/// With `entry`, also writes the thumbnail of the batch index and fills
+/// the entry.
+std::string run_one(const fs::path& input, const fs::path& results, const SegmentParams& params,
+                    const SegmentOptions& o, IndexEntry* entry) {
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -97,6 +105,12 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   make_folder(results.parent_path());
   write_result(results, loaded.mesh, result, context);
+  if (o.render || o.html) {
+    IndexEntry pictures = write_pictures(results, o.outdir, loaded.mesh, result, context,
+                                         {.png = o.render, .render = {.width = o.render_size}, .html = o.html,
+                                          .thumbnail = entry != nullptr});
+    if (entry) *entry = std::move(pictures);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t fracture = 0;
   for (auto f : result.fracture) fracture += f;
@@ -132,6 +146,7 @@ void run(SegmentOptions& o) {
     }
   });
   validate(params);
+  if (o.html) require_html_viewer();
   make_folder(o.outdir);
   std::vector<BatchItem> items = plan_batch(o.inputs, o.outdir);
   for (const fs::path& set : incomplete_result_sets(o.outdir))
@@ -140,13 +155,19 @@ void run(SegmentOptions& o) {
                  "sherd: warning: {}.*: incomplete result set from an earlier run (its .json is missing); "
                  "segment its input again, or delete it\n",
                  set.string());
+  // Pictures of several fragments get an index page.
+  const bool index = (o.render || o.html) && (items.size() > 1 || std::any_of(o.inputs.begin(), o.inputs.end(),
+                                                                               [](const auto& in) { return fs::is_directory(in); }));
+  std::vector<IndexEntry> entries(index ? items.size() : 0);
 
   Lines lines(items.size(), !o.quiet);
   std::vector<char> failed(items.size(), 0);
   for (std::size_t i = 0; i < items.size(); ++i)
     if (!items[i].problem.empty()) {
       failed[i] = 1;
-      lines.finished(fmt::format("{}: {}", items[i].input.string(), items[i].problem), true);
+      const std::string line = fmt::format("{}: {}", items[i].input.string(), items[i].problem);
+      if (index) entries[i] = failed_entry(items[i].input, line);
+      lines.finished(line, true);
     }
   tbb::task_arena arena(static_cast<int>(std::max(1u, o.jobs)));
   arena.execute([&] {
@@ -155,7 +176,7 @@ void run(SegmentOptions& o) {
       if (!item.problem.empty()) return;
       std::string line;
       try {
-        line = run_one(item.input, item.results, params);
+        line = run_one(item.input, item.results, params, o, index ? &entries[i] : nullptr);
       } catch (const Error& e) {
         line = e.what();
         failed[i] = 1;
@@ -163,6 +184,7 @@ void run(SegmentOptions& o) {
         line = fmt::format("{}: internal error: {}", item.input.string(), e.what());
         failed[i] = 1;
       }
+      if (index && failed[i]) entries[i] = failed_entry(item.input, line);
       lines.finished(line, failed[i] != 0);
     });
   });
@@ -174,6 +196,7 @@ void run(SegmentOptions& o) {
   if (items.size() > 1)
     fmt::print("{} of {} fragments segmented, results in {}{}\n", items.size() - failures, items.size(), o.outdir,
                failures ? "; not segmented: " + not_segmented : "");
+  if (index) write_index(o.outdir, entries);
   if (failures) exit_status = 1;
 }
 
@@ -196,6 +219,13 @@ void add_segment_command(CLI::App& app) {
                   "JSON file of parameters (from sherd calibrate or a previous NAME.json); flags given override it")
       ->check(CLI::ExistingFile);
   cmd->add_flag("-q,--quiet", options->quiet, "no progress display on stderr");
+  cmd->add_flag("--render", options->render,
+                "also write NAME.png: six shaded views, legend and roughness plot (several inputs: index.html too)");
+  cmd->add_option("--render-size", options->render_size, "width of NAME.png in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(400, 8000));
+  cmd->add_flag("--html", options->html,
+                "also write NAME.html: the fragment in 3D, one file that opens offline (several inputs: index.html too)");
   for_each_threshold(options->flags, [&](const char* name, const RoughThresholdParams&, const char* help) {
     options->thresholds[name] = "auto";
     cmd->add_option(flag_name(name), options->thresholds[name], help)->capture_default_str();
