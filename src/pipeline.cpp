@@ -169,21 +169,14 @@ StageCounts& StageCounts::operator+=(const StageCounts& o) {
   return *this;
 }
 
-PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
-  PreparedMesh p;
+namespace {
+
+/// Stages 1–3 and 6 on `p`, whose mesh, order and adjacency are set.
+void prepare_surface(PreparedMesh& p, std::span<const std::uint8_t> boundary_edge, const SmoothingParams& smoothing,
+                     const RoughnessParams& roughness) {
   p.smoothing = smoothing;
   p.roughness_params = roughness;
   auto& t = p.timings;
-  timed(t, "vertex_order", [&] {
-    p.order = spatial_order(mesh);
-    p.mesh = reorder(mesh, p.order);
-  });
-  std::vector<std::uint8_t> boundary_edge;
-  timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
-    p.triangles_of_vertex = vertex_triangles(p.mesh);
-    p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
-  });
   p.smoothed = timed(t, "smoothing", [&] { return laplace_smooth(p.mesh.positions, p.neighbours, boundary_edge, smoothing); });
   p.normals = timed(t, "normals", [&] { return vertex_normals(p.smoothed, p.mesh.triangles, p.triangles_of_vertex); });
   p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
@@ -192,6 +185,23 @@ PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing
     p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness, p.normals,
                                       roughness.fit_residual ? &p.fit_residual : nullptr);
   });
+}
+
+}  // namespace
+
+PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
+  PreparedMesh p;
+  timed(p.timings, "vertex_order", [&] {
+    p.order = spatial_order(mesh);
+    p.mesh = reorder(mesh, p.order);
+  });
+  std::vector<std::uint8_t> boundary_edge;
+  timed(p.timings, "adjacency", [&] {
+    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
+    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
+  });
+  prepare_surface(p, boundary_edge, smoothing, roughness);
   return p;
 }
 
@@ -282,8 +292,9 @@ PreparedScan prepare(const Mesh& mesh, const SegmentParams& params) {
     p.order = spatial_order(mesh);
     p.mesh = reorder(mesh, p.order);
   });
+  std::vector<std::uint8_t> boundary_edge;
   timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh);
+    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
     p.triangles_of_vertex = vertex_triangles(p.mesh);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
@@ -326,8 +337,20 @@ PreparedScan prepare(const Mesh& mesh, const SegmentParams& params) {
       });
       piece.cluster = std::move(coarse.cluster);
       piece.analysis = prepare_analysis(coarse.mesh, params.smoothing, params.roughness);
+    } else if (piece_count > 1) {
+      piece.analysis = prepare_analysis(own, params.smoothing, params.roughness);
     } else {
-      piece.analysis = prepare_analysis(whole, params.smoothing, params.roughness);
+      // The scan itself, already in internal order with its adjacency.
+      PreparedMesh& a = piece.analysis;
+      a.order.input_vertex.resize(p.mesh.vertex_count());
+      std::iota(a.order.input_vertex.begin(), a.order.input_vertex.end(), 0u);
+      a.order.input_triangle.resize(p.mesh.triangle_count());
+      std::iota(a.order.input_triangle.begin(), a.order.input_triangle.end(), 0u);
+      a.mesh = p.mesh;
+      a.neighbours = p.neighbours;
+      a.triangles_of_vertex = p.triangles_of_vertex;
+      a.mean_edge = p.mean_edge;
+      prepare_surface(a, boundary_edge, params.smoothing, params.roughness);
     }
     piece.analysis_edge = piece.analysis.mean_edge;
     add_timings(t, piece.analysis.timings);

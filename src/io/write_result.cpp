@@ -185,10 +185,13 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& b
   const std::array<std::filesystem::path, 3> paths = result_paths(base);
   const std::size_t n = mesh.vertex_count();
   std::vector<std::uint8_t> fracture(n, 0), red(n), green(n), blue(n);
+  // Colours per face once (index 0: no face), then looked up per vertex.
+  std::vector<std::array<std::uint8_t, 3>> colours{face_colour(-1, false)};
+  for (std::int32_t f = 0; f < r.labels.count; ++f) colours.push_back(face_colour(f, r.fracture[f] != 0));
   for (std::size_t v = 0; v < n; ++v) {
     const std::int32_t f = r.labels.face_of_vertex[v];
     fracture[v] = f >= 0 ? r.fracture[f] : 0;
-    const auto rgb = face_colour(f, fracture[v] != 0);
+    const auto& rgb = colours[f + 1];
     red[v] = rgb[0], green[v] = rgb[1], blue[v] = rgb[2];
   }
   std::vector<PlyVertexProperty> properties = {
