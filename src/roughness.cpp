@@ -35,7 +35,7 @@ namespace {
 
 /// Calls visit(p, ball) for every vertex p, where `ball` is the list of
 /// vertices of N_r(p): the vertices within `radius` of p connected to it
-/// through mesh edges inside the ball (SPEC) or, with `connected` false,
+/// through mesh edges inside the ball (docs/method.md, stage 6) or, with `connected` false,
 /// the whole Euclidean ball found from a uniform grid of cells one radius
 /// wide (the ablation). Runs in parallel; `visit` must only write data of p.
 template <class Visit>

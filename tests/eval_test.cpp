@@ -65,7 +65,7 @@ Labels three_facets(const Mesh& m) {
   });
 }
 
-/// Edge points of a labelling as SPEC stage 8 defines them: vertices with a
+/// Edge points of a labelling as docs/method.md, stage 8, defines them: vertices with a
 /// 1-ring neighbour of another face.
 std::vector<std::uint8_t> edge_points(const Mesh& m, const std::vector<std::int32_t>& face) {
   const Csr ring = vertex_neighbours(m);

@@ -1,5 +1,5 @@
-// `sherd synth -o OUTDIR`: writes labelled synthetic fragments (SPEC's
-// labelled PLY, vertex properties `int gt_facet`, `uchar gt_fracture`) and a
+// `sherd synth -o OUTDIR`: writes labelled synthetic fragments (the
+// labelled PLY that `sherd eval` reads, vertex properties `int gt_facet`, `uchar gt_fracture`) and a
 // manifest.json describing each file and its true facets (issue 3).
 //
 // Each object × level × index is one file, OUTDIR/<object>_<level>_<k>.ply.

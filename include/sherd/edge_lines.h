@@ -1,4 +1,4 @@
-// Edge feature lines as polylines (beyond the paper; SPEC "Beyond the paper").
+// Edge feature lines as polylines (beyond the paper; docs/method.md, stage 8).
 //
 // Each triangle takes the face most of its corners belong to (three
 // different faces: the smallest id). A mesh edge whose incident triangles

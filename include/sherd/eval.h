@@ -5,7 +5,7 @@
 // call it on meshes in memory.
 //
 // Vertices that no triangle uses are left out of every score: the segmenter
-// gives them segment -1 by contract (SPEC stage 0), so they say nothing
+// gives them segment -1 by contract (docs/method.md, stage 0), so they say nothing
 // about its quality.
 #pragma once
 

@@ -27,7 +27,7 @@ struct RoughnessParams {
   /// picks it "based on the noise level"). Default chosen by the quality
   /// sweep (bench/README.md).
   double ball_radius = 2.0;
-  /// N_r(p) connected through mesh edges inside the ball (SPEC). false: the
+  /// N_r(p) connected through mesh edges inside the ball (docs/method.md). false: the
   /// whole Euclidean ball B_r(p), for the ablation that shows why.
   bool connected_ball = true;
   /// Also compute the normal-fit residual and judge faces by it (beyond the

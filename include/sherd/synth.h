@@ -89,7 +89,7 @@ struct SynthParams {
   /// Largest fractal displacement of the break surfaces along their normal,
   /// in object units (about 4% of a fragment's size). Default 0.02: at 20000
   /// vertices the clean break surfaces then have a median 1-ring normal
-  /// spread (SPEC's flatness) of 10–14°, original ones under 2°.
+  /// spread (the flatness of docs/method.md, stage 3) of 10–14°, original ones under 2°.
   double fracture_roughness = 0.02;
   /// Wavelength of the coarsest noise octave, in object units. Default 0.2.
   double fracture_wavelength = 0.2;
@@ -114,7 +114,7 @@ struct SynthFacet {
   std::size_t vertex_count = 0;  ///< vertices labelled with it
 };
 
-/// A labelled fragment: SPEC's labelled PLY content in memory.
+/// A labelled fragment: the labelled PLY of `sherd eval` (gt_facet, gt_fracture) in memory.
 struct SynthFragment {
   Mesh mesh;                              ///< closed, manifold, one connected component
   std::vector<std::int32_t> gt_facet;     ///< per vertex: facet id 0…F−1, every id used

@@ -1,5 +1,5 @@
-// The files `sherd segment` writes for an input NAME.ext (SPEC, file
-// contract): NAME.segmented.ply, NAME.edges.obj and NAME.json, the JSON
+// The files `sherd segment` writes for an input NAME.ext (the file
+// contract, README "What it writes"): NAME.segmented.ply, NAME.edges.obj and NAME.json, the JSON
 // last, so that a result set whose JSON is there is complete.
 #pragma once
 
