@@ -5,12 +5,14 @@
 // "Bad input" gives its typed error, one line naming the file and the problem.
 #include "sherd/io/read_mesh.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -369,6 +371,42 @@ TEST_F(ReadMesh, StlWeldsMinusZeroWithZero) {
            "\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
   const LoadedMesh loaded = read_mesh(write("zeros.stl", stl));
   EXPECT_EQ(loaded.mesh.positions.size(), 3u);
+}
+
+/// Twice the area vector of triangle t of `mesh`.
+Eigen::Vector3d doubled_area(const Mesh& mesh, const Triangle& t) {
+  const Eigen::Vector3d a = mesh.positions[t[0]].cast<double>();
+  return (mesh.positions[t[1]].cast<double>() - a).cross(mesh.positions[t[2]].cast<double>() - a);
+}
+
+TEST_F(ReadMesh, ConcavePolygonsAreTriangulatedInTheirPlane) {
+  // A star of ten points (radii 1 and 0.4, 20 corners) in the plane through
+  // the origin whose normal is (0, 0.6, 0.8), and an arrowhead (reflex
+  // corner 1, where the fan from corner 0 folds) in the plane z = 0. Their
+  // true areas: 20 · ½ · 1 · 0.4 · sin(18°) for the star (twenty triangles
+  // around its centre), 1.5 for the arrowhead (shoelace formula).
+  const Eigen::Vector3d u(1, 0, 0), v(0, 0.8, -0.6), normal = u.cross(v);
+  std::string obj;
+  for (int i = 0; i < 20; ++i) {
+    const double angle = 2 * std::numbers::pi * i / 20, radius = i % 2 == 0 ? 1.0 : 0.4;
+    const Eigen::Vector3d p = radius * (std::cos(angle) * u + std::sin(angle) * v);
+    obj += fmt::format("v {} {} {}\n", p.x(), p.y(), p.z());
+  }
+  obj += "v -1 -1 0\nv 0 -0.5 0\nv 1 -1 0\nv 0 1 0\nf";  // vertices 21-24 (1-based)
+  for (int i = 1; i <= 20; ++i) obj += fmt::format(" {}", i);
+  obj += "\nf 21 22 23 24\n";
+  const LoadedMesh loaded = read_mesh(write("polygons.obj", obj));
+  ASSERT_EQ(loaded.mesh.triangles.size(), 18u + 2u);
+  EXPECT_EQ(loaded.cleaning.file_faces, 2u);
+  double star = 0, arrowhead = 0;
+  for (std::size_t t = 0; t < loaded.mesh.triangles.size(); ++t) {
+    const Eigen::Vector3d area = doubled_area(loaded.mesh, loaded.mesh.triangles[t]) / 2;
+    const Eigen::Vector3d plane_normal = t < 18 ? normal : Eigen::Vector3d(0, 0, 1);
+    EXPECT_GT(area.dot(plane_normal), 0) << "triangle " << t << " is folded over";
+    (t < 18 ? star : arrowhead) += area.norm();
+  }
+  EXPECT_NEAR(star, 20 * 0.5 * 0.4 * std::sin(std::numbers::pi / 10), 1e-5);
+  EXPECT_NEAR(arrowhead, 1.5, 1e-6);
 }
 
 TEST_F(ReadMesh, DegenerateTrianglesAreCountedAndDropped) {

@@ -1,7 +1,8 @@
 // Reading a mesh: the whole file in one read, the format chosen by content
 // first and extension second, then the cleaning of SPEC stage 0 shared by all
-// formats (whose parsers have already fan-triangulated the polygons): every
-// index and coordinate is checked, triangles with a repeated corner or an
+// formats (whose parsers have already fan-triangulated the polygons): polygons
+// whose fan folds are triangulated again by ear clipping, every index and
+// coordinate is checked, triangles with a repeated corner or an
 // exactly zero cross product are dropped and counted, unreferenced vertices
 // are counted, and vertex order is kept.
 // Every problem is one InvalidInput or IoError line naming the file (SPEC
@@ -185,6 +186,7 @@ LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) 
     if (!positions[v].allFinite())
       throw InvalidInput(name, fmt::format("vertex {} has a non-finite coordinate", v));
 
+  parsed.triangulate_polygons(positions);
   std::vector<Triangle>& triangles = parsed.triangles;
   std::vector<std::uint8_t> used(n, 0);
   std::size_t kept = 0;

@@ -1,7 +1,8 @@
 // What the per-format mesh parsers share, private to src/io.
 //
 // Each parser (PLY, OBJ, OFF, STL) turns the file's bytes into a ParsedMesh:
-// positions in file order and the faces fan-triangulated as they are read.
+// positions in file order and the faces fan-triangulated as they are read
+// (polygons whose fan folds are triangulated again once positions are known).
 // Cleaning (index and coordinate checks, dropping degenerate triangles) is
 // done once for all formats in read_mesh.cpp, so every format answers bad
 // input with the same messages. The text helpers here let the ascii parsers read numbers with
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -87,6 +89,12 @@ struct ParsedMesh {
   /// Closes the face whose corners add_corner received.
   /// \throw InvalidInput when it has fewer than three corners.
   void end_face(const std::filesystem::path& name);
+
+  /// Triangulates again, by ear clipping in its plane and into the same
+  /// triangle slots, every polygon whose fan would fold: one with a reflex
+  /// corner (read_polygons.cpp). A polygon with a corner out of range is
+  /// left for cleaning to report.
+  void triangulate_polygons(std::span<const Vec3> vertex_positions);
 
   /// The number in the file of the face that triangle t comes from.
   [[nodiscard]] std::size_t face_of(std::size_t triangle) const;
