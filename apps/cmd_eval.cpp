@@ -76,8 +76,9 @@ void require_same_vertices(const Mesh& truth, const fs::path& truth_file, const 
     high = high.cwiseMax(p);
   }
   const float tolerance = 1e-3f * (high - low).norm();
+  const Eigen::Vector3d shift = predicted.origin - truth.origin;
   for (std::size_t v = 0; v < truth.vertex_count(); ++v)
-    if ((truth.positions[v] - predicted.positions[v]).norm() > tolerance)
+    if ((truth.positions[v].cast<double>() - predicted.positions[v].cast<double>() - shift).norm() > tolerance)
       throw InvalidInput(predicted_file, fmt::format("vertex {} is not where it is in its ground truth {}: "
                                                      "not a segmentation of that mesh",
                                                      v, truth_file.string()));

@@ -101,7 +101,7 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
   result.timings.insert(result.timings.begin(), {"read", read_seconds});
-  ResultContext context{input, loaded.cleaning, params, prepared.mean_edge, 0};
+  ResultContext context{input, loaded.input_positions, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   make_folder(results.parent_path());
   write_result(results, loaded.mesh, result, context);

@@ -15,7 +15,8 @@
 namespace {
 
 /// Every triangle indexes existing vertices with three distinct corners,
-/// every coordinate is finite, every extra property has one value per vertex.
+/// every coordinate and the origin are finite, the kept double positions and
+/// every extra property have one value per vertex.
 bool keeps_stage0_promises(const sherd::LoadedMesh& loaded) {
   const std::size_t n = loaded.mesh.positions.size();
   if (loaded.mesh.triangles.empty()) return false;
@@ -23,6 +24,8 @@ bool keeps_stage0_promises(const sherd::LoadedMesh& loaded) {
     if (t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
   for (const sherd::Vec3& p : loaded.mesh.positions)
     if (!p.allFinite()) return false;
+  if (!loaded.mesh.origin.allFinite()) return false;
+  if (!loaded.input_positions.empty() && loaded.input_positions.size() != n) return false;
   for (const auto& [name, values] : loaded.vertex_properties)
     if (values.size() != n) return false;
   return loaded.cleaning.unreferenced_vertices <= n;

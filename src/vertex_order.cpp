@@ -72,6 +72,7 @@ Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
   std::vector<std::uint32_t> internal(n);
   for (std::uint32_t i = 0; i < n; ++i) internal[order.input_vertex[i]] = i;
   Mesh out;
+  out.origin = mesh.origin;
   out.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.positions[i] = mesh.positions[order.input_vertex[i]];
   out.triangles.resize(mesh.triangle_count());

@@ -2,6 +2,7 @@
 // here, the file contract of its outputs, several inputs at once, saved
 // parameters, and one test per bad-input case of SPEC (a clear line naming
 // the file, a non-zero exit, no output left behind).
+#include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
 
 #include "shapes.h"
@@ -395,6 +396,28 @@ TEST_F(Cli, AWeakSplitSaysWhatToDoWithoutLabelledFragments) {
                              "histogram of fit_residual in the .segmented.ply", "give --fit-threshold between them",
                              "(automatic: 0.000"})
     EXPECT_NE(r.out.find(advice), std::string::npos) << advice << "\n" << r.out;
+}
+
+TEST_F(Cli, FragmentFarFromTheOriginGetsTheLabelsItGetsAtTheOrigin) {
+  // Georeferenced coordinates put a fragment 10^5–10^6 m from 0, where float
+  // resolves only 6 cm: the box with a rough top, at 0 and 10^6 m out, both
+  // as double PLY. Same labels, and the positions written back exactly.
+  auto builder = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0);
+  const Mesh& mesh = builder.mesh();
+  std::vector<Eigen::Vector3d> near, far;
+  for (const Vec3& p : mesh.positions) {
+    near.push_back(p.cast<double>());
+    far.push_back(p.cast<double>() + Eigen::Vector3d(1e6, 2e6, 1e6));
+  }
+  write_ply(dir_ / "in" / "near.ply", mesh, {}, near);
+  write_ply(dir_ / "in" / "far.ply", mesh, {}, far);
+  const CliRun r = sherd("segment " + (dir_ / "in").string() + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const LoadedMesh at_zero = read_mesh(dir_ / "out" / "near.segmented.ply");
+  const LoadedMesh far_out = read_mesh(dir_ / "out" / "far.segmented.ply");
+  EXPECT_EQ(far_out.input_positions, far);
+  for (const char* property : {"segment", "fracture", "edge"})
+    EXPECT_EQ(far_out.vertex_properties.at(property), at_zero.vertex_properties.at(property)) << property;
 }
 
 /// One bad input: the run fails, stderr is one line naming the file and

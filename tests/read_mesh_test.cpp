@@ -4,6 +4,7 @@
 // cleaning counts what it drops; and every kind of bad input of SPEC
 // "Bad input" gives its typed error, one line naming the file and the problem.
 #include "sherd/io/read_mesh.h"
+#include "sherd/io/write_mesh.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 #include <string>
@@ -431,6 +433,72 @@ TEST_F(ReadMesh, FormatIsDetectedByContentBeforeExtension) {
   EXPECT_EQ(read_mesh(write("noext", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")).cleaning.format, "obj");
   EXPECT_EQ(read_mesh(write("cube.bin", binary_stl_cube())).cleaning.format, "stl-binary");
   EXPECT_EQ(read_mesh(write("tri.txt", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")).cleaning.format, "off");
+}
+
+/// A 10 × 10 grid of jittered points over 1 m² at `offset`, two triangles
+/// per cell, its positions exactly as doubles.
+std::pair<Mesh, std::vector<Eigen::Vector3d>> jittered_grid(const Eigen::Vector3d& offset) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  Mesh mesh;
+  std::vector<Eigen::Vector3d> exact;
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) {
+      exact.push_back(offset + Eigen::Vector3d(x / 9.0 + jitter(random), y / 9.0 + jitter(random), jitter(random)));
+      mesh.positions.push_back(Vec3::Zero());
+    }
+  for (std::uint32_t y = 0; y < 9; ++y)
+    for (std::uint32_t x = 0; x < 9; ++x) {
+      const std::uint32_t v = 10 * y + x;
+      mesh.triangles.push_back({v, v + 1, v + 11});
+      mesh.triangles.push_back({v, v + 11, v + 10});
+    }
+  return {mesh, exact};
+}
+
+/// Where vertex v of a loaded mesh is, in double.
+Eigen::Vector3d absolute(const Mesh& mesh, std::size_t v) { return mesh.origin + mesh.positions[v].cast<double>(); }
+
+TEST_F(ReadMesh, FarFromTheOriginDoublePositionsAreKeptAndWrittenBackExactly) {
+  // Georeferenced: 10^6 m out, where float resolves only 6 cm.
+  const auto [grid, exact] = jittered_grid({1e6 + 0.123, 2e6 + 0.456, 1e5 + 0.789});
+  write_ply(dir_ / "double.ply", grid, {}, exact);
+  const LoadedMesh loaded = read_mesh(dir_ / "double.ply");
+  EXPECT_EQ(loaded.input_positions, exact);
+  for (std::size_t v = 0; v < exact.size(); ++v)
+    EXPECT_LT((absolute(loaded.mesh, v) - exact[v]).norm(), 1e-6) << "vertex " << v;
+  write_ply(dir_ / "again.ply", loaded.mesh, {}, loaded.input_positions);
+  std::ifstream again(dir_ / "again.ply", std::ios::binary);
+  const std::string header(std::istreambuf_iterator<char>(again), {});
+  EXPECT_NE(header.find("property double x\nproperty double y\nproperty double z\n"), std::string::npos);
+  EXPECT_EQ(read_mesh(dir_ / "again.ply").input_positions, exact);
+
+  // Text is read as double: every digit a double holds survives.
+  std::string obj;
+  for (const Eigen::Vector3d& p : exact) obj += fmt::format("v {} {} {}\n", p.x(), p.y(), p.z());
+  obj += "f 1 2 12\n";
+  EXPECT_EQ(read_mesh(write("far.obj", obj)).input_positions, exact);
+}
+
+TEST_F(ReadMesh, FarFromTheOriginFloatPositionsComeBackExactly) {
+  // Float input is re-centred too, and origin + position is the file's float
+  // exactly, so no copy is kept and the output writes it unchanged.
+  auto [grid, exact] = jittered_grid({1e5, -3e5, 0.05});
+  for (std::size_t v = 0; v < exact.size(); ++v) grid.positions[v] = exact[v].cast<float>();
+  write_ply(dir_ / "float.ply", grid, {});
+  const LoadedMesh loaded = read_mesh(dir_ / "float.ply");
+  EXPECT_TRUE(loaded.input_positions.empty());
+  EXPECT_NE(loaded.mesh.origin.x(), 0);
+  EXPECT_NE(loaded.mesh.origin.y(), 0);
+  EXPECT_EQ(loaded.mesh.origin.z(), 0);  // within two widths of 0: not moved
+  for (std::size_t v = 0; v < exact.size(); ++v) {
+    EXPECT_LT(loaded.mesh.positions[v].cwiseAbs().maxCoeff(), 2) << "vertex " << v;
+    EXPECT_EQ(absolute(loaded.mesh, v), grid.positions[v].cast<double>()) << "vertex " << v;
+  }
+  write_ply(dir_ / "again.ply", loaded.mesh, {});
+  const LoadedMesh again = read_mesh(dir_ / "again.ply");
+  for (std::size_t v = 0; v < exact.size(); ++v)
+    EXPECT_EQ(absolute(again.mesh, v), grid.positions[v].cast<double>()) << "vertex " << v;
 }
 
 TEST_F(ReadMesh, FromMemoryMatchesFile) {

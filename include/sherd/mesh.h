@@ -1,6 +1,8 @@
 // The indexed triangle mesh every stage works on, and its CSR adjacency.
 //
-// Positions are a contiguous array of float triples and triangles are
+// Positions are a contiguous array of float triples, measured from a double
+// origin so that a scan in georeferenced coordinates (10^5–10^6 m from 0)
+// keeps float's resolution of about 10^-7 of its own size; triangles are
 // uint32 triples (libigl's V/F). Topology never changes after loading, so
 // adjacency is built once in compressed-sparse-row form and tolerates
 // non-manifold scan edges, open boundaries and several components.
@@ -21,8 +23,12 @@ using Triangle = std::array<std::uint32_t, 3>;
 
 /// Vertex positions and triangles; vertex i is input vertex i.
 struct Mesh {
-  std::vector<Vec3> positions;
+  std::vector<Vec3> positions;  ///< relative to `origin`
   std::vector<Triangle> triangles;
+  /// Where positions are measured from: vertex i is at origin + positions[i].
+  /// Every stage works on the relative positions (lengths, normals and
+  /// curvature do not depend on it); only the writers add it back.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 
   [[nodiscard]] std::size_t vertex_count() const { return positions.size(); }
   [[nodiscard]] std::size_t triangle_count() const { return triangles.size(); }

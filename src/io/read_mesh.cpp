@@ -1,8 +1,9 @@
 // Reading a mesh: the whole file in one read, the format chosen by content
 // first and extension second, then the cleaning of SPEC stage 0 shared by all
-// formats (whose parsers have already fan-triangulated the polygons): polygons
-// whose fan folds are triangulated again by ear clipping, every index and
-// coordinate is checked, triangles with a repeated corner or an
+// formats (whose parsers have already fan-triangulated the polygons): every
+// coordinate is checked and the positions are re-centred when the mesh is
+// far from 0, polygons whose fan folds are triangulated again by ear
+// clipping, every index is checked, triangles with a repeated corner or an
 // exactly zero cross product are dropped and counted, unreferenced vertices
 // are counted, and vertex order is kept.
 // Every problem is one InvalidInput or IoError line naming the file (SPEC
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -169,6 +171,22 @@ Format detect_format(std::string_view bytes, const std::filesystem::path& name) 
   throw InvalidInput(name, "unknown mesh format (expected .ply, .obj, .off or .stl)");
 }
 
+/// The origin the analysis measures one axis from, for coordinates spanning
+/// [low, high] on it: 0 when the span lies within two of its widths of 0
+/// (float then resolves the mesh to 10^-7 of its width already), else the
+/// span's centre rounded to a multiple of the largest float spacing among
+/// the coordinates. Then, for a float coordinate x, x − origin is a multiple
+/// of x's spacing smaller than |x|, so a float itself: origin + (x − origin)
+/// gives x back exactly, and the outputs write float input unchanged.
+double origin_of(double low, double high) {
+  const double width = high - low, centre = low / 2 + high / 2;
+  const double largest = std::max(std::abs(low), std::abs(high));
+  if (largest == 0) return 0;
+  const double spacing = std::max(std::ldexp(1.0, std::ilogb(largest) - 23), std::ldexp(1.0, -149));
+  if (std::abs(centre) < 2 * width + 2 * spacing) return 0;
+  return std::round(centre / spacing) * spacing;
+}
+
 /// Stage 0 cleaning of a parsed mesh (see the top of the file), in place.
 LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) {
   LoadedMesh loaded;
@@ -178,13 +196,38 @@ LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) 
   report.file_faces = parsed.faces;
   report.welded_vertices = parsed.welded_vertices;
 
-  const std::vector<Vec3>& positions = parsed.positions;
-  const std::size_t n = positions.size();
+  const std::size_t n = parsed.vertex_count();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw InvalidInput(name, fmt::format("{} vertices, more than 32-bit indices can address", n));
-  for (std::size_t v = 0; v < n; ++v)
-    if (!positions[v].allFinite())
-      throw InvalidInput(name, fmt::format("vertex {} has a non-finite coordinate", v));
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), high = -low;
+  const auto check_and_bound = [&](const auto& file_positions) {
+    for (std::size_t v = 0; v < file_positions.size(); ++v) {
+      if (!file_positions[v].allFinite())
+        throw InvalidInput(name, fmt::format("vertex {} has a non-finite coordinate", v));
+      low = low.cwiseMin(file_positions[v].template cast<double>());
+      high = high.cwiseMax(file_positions[v].template cast<double>());
+    }
+  };
+  check_and_bound(parsed.positions);
+  check_and_bound(parsed.double_positions);
+  Mesh& mesh = loaded.mesh;
+  if (n > 0)
+    for (int axis = 0; axis < 3; ++axis) mesh.origin[axis] = origin_of(low[axis], high[axis]);
+  const auto relative = [&](const Eigen::Vector3d& p) { return Vec3((p - mesh.origin).cast<float>()); };
+  if (parsed.double_positions.empty()) {
+    mesh.positions = std::move(parsed.positions);
+    if (mesh.origin != Eigen::Vector3d::Zero())
+      for (Vec3& p : mesh.positions) p = relative(p.cast<double>());
+  } else {
+    readers::reserve_large(mesh.positions, n);
+    for (std::size_t v = 0; v < n; ++v) {
+      mesh.positions.push_back(relative(parsed.double_positions[v]));
+      if (!mesh.positions.back().allFinite())
+        throw InvalidInput(name, fmt::format("vertex {} has a coordinate beyond float range", v));
+    }
+    loaded.input_positions = std::move(parsed.double_positions);
+  }
+  const std::vector<Vec3>& positions = mesh.positions;
 
   parsed.triangulate_polygons(positions);
   std::vector<Triangle>& triangles = parsed.triangles;
@@ -213,8 +256,7 @@ LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) 
                                           : fmt::format("no triangles ({} dropped as degenerate)", dropped));
   }
   report.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
-  loaded.mesh.positions = std::move(parsed.positions);
-  loaded.mesh.triangles = std::move(parsed.triangles);
+  mesh.triangles = std::move(parsed.triangles);
   loaded.vertex_properties = std::move(parsed.vertex_properties);
   return loaded;
 }

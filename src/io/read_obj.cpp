@@ -1,6 +1,6 @@
 // OBJ reader (Wavefront): `v` and `f` records are all a triangle mesh needs.
-// `v` takes its first three numbers (a w or per-vertex colour after them is
-// ignored); `f` takes the vertex part of each corner, in any of the forms
+// `v` takes its first three numbers, as double (a w or per-vertex colour
+// after them is ignored); `f` takes the vertex part of each corner, in any of the forms
 // v, v/vt, v/vt/vn, v//vn, with negative indices counting back from the last
 // vertex defined so far. Everything else (vn, vt, l, p, g, o, s, usemtl,
 // mtllib, comments) is skipped. Lines are found with memchr and numbers read
@@ -17,13 +17,13 @@ namespace sherd::readers {
 namespace {
 
 /// Parses the three coordinates of a `v` line from p (after the keyword).
-Vec3 parse_vertex(const char* begin, const char* p, const char* eol, const std::filesystem::path& name) {
-  Vec3 position;
+Eigen::Vector3d parse_vertex(const char* begin, const char* p, const char* eol, const std::filesystem::path& name) {
+  Eigen::Vector3d position;
   for (int axis = 0; axis < 3; ++axis) {
     p = skip_blanks(p, eol);
     if (p == eol)
       throw InvalidInput(name, fmt::format("line {}: vertex needs three coordinates", line_number(begin, p)));
-    float value = 0;
+    double value = 0;
     const char* after = parse_field(p, eol, value);
     if (after == nullptr) throw_malformed(name, begin, p, eol, "vertex coordinate");
     position[axis] = value;
@@ -35,7 +35,7 @@ Vec3 parse_vertex(const char* begin, const char* p, const char* eol, const std::
 /// Parses the corners of an `f` line from p (after the keyword) into mesh.
 void parse_face(const char* begin, const char* p, const char* eol, ParsedMesh& mesh,
                 const std::filesystem::path& name) {
-  const auto defined = static_cast<std::int64_t>(mesh.positions.size());
+  const auto defined = static_cast<std::int64_t>(mesh.double_positions.size());
   for (p = skip_blanks(p, eol); p != eol; p = skip_blanks(p, eol)) {
     std::int64_t index = 0;
     const char* after = parse_number(p, eol, index);
@@ -68,7 +68,7 @@ ParsedMesh parse_obj(std::string_view bytes, const std::filesystem::path& name) 
   // Room for a vertex and a triangle per 16 bytes, more than scans need (a
   // `v` line takes about 30): reserving address space costs nothing, only
   // the pages written do, and it spares copying while the arrays grow.
-  reserve_large(mesh.positions, bytes.size() / 16 + 1);
+  reserve_large(mesh.double_positions, bytes.size() / 16 + 1);
   reserve_large(mesh.triangles, bytes.size() / 16 + 1);
   for (const char* p = begin; p != end;) {
     const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
@@ -76,12 +76,12 @@ ParsedMesh parse_obj(std::string_view bytes, const std::filesystem::path& name) 
     const char* keyword = skip_blanks(p, eol);
     const char* after = token_end(keyword, eol);
     if (after - keyword == 1 && *keyword == 'v')
-      push_back_large(mesh.positions, parse_vertex(begin, after, eol, name));
+      push_back_large(mesh.double_positions, parse_vertex(begin, after, eol, name));
     else if (after - keyword == 1 && *keyword == 'f')
       parse_face(begin, after, eol, mesh, name);
     p = eol == end ? end : eol + 1;
   }
-  mesh.file_vertices = mesh.positions.size();
+  mesh.file_vertices = mesh.double_positions.size();
   return mesh;
 }
 

@@ -2,7 +2,7 @@
 // and many converters write it): the OFF header with its optional ST, C and N
 // prefixes (texture coordinates, colours, normals), counts on the header line
 // or the next one, one vertex per line and one polygon per line as
-// `n i_1 … i_n`. What follows the coordinates or the indices on a line
+// `n i_1 … i_n`, coordinates read as double. What follows the coordinates or the indices on a line
 // (normals, colours) is ignored, and '#' starts a comment anywhere. The 4OFF
 // and nOFF variants (other dimensions) and binary OFF are refused by name.
 #include <fmt/format.h>
@@ -102,14 +102,14 @@ ParsedMesh parse_off(std::string_view bytes, const std::filesystem::path& name) 
   ParsedMesh mesh;
   mesh.format = "off";
   // A vertex line takes at least 6 bytes, a face line at least 8.
-  reserve_large(mesh.positions, std::min<std::uint64_t>(vertex_count, lines.remaining() / 6 + 1));
+  reserve_large(mesh.double_positions, std::min<std::uint64_t>(vertex_count, lines.remaining() / 6 + 1));
   for (std::size_t v = 0; v < vertex_count; ++v) {
     if (!lines.next())
       throw InvalidInput(name, fmt::format("truncated: header promises {}, file ends after {}",
                                            counted(vertex_count, "vertex", "vertices"), v));
-    float xyz[3];
+    double xyz[3];
     read_fields(lines, lines.line(), 3, xyz, "vertex", name);
-    push_back_large(mesh.positions, Vec3(xyz[0], xyz[1], xyz[2]));
+    push_back_large(mesh.double_positions, Eigen::Vector3d(xyz[0], xyz[1], xyz[2]));
   }
   reserve_large(mesh.triangles, std::min<std::uint64_t>(face_count, lines.remaining() / 8 + 1));
   for (std::size_t f = 0; f < face_count; ++f) {
@@ -127,12 +127,12 @@ ParsedMesh parse_off(std::string_view bytes, const std::filesystem::path& name) 
       p = read_fields(lines, p, 1, &index, "face", name);
       if (index > std::numeric_limits<std::uint32_t>::max())
         throw InvalidInput(name, fmt::format("face {} uses vertex {}, but there are only {} vertices", f,
-                                             index, mesh.positions.size()));
+                                             index, mesh.double_positions.size()));
       mesh.add_corner(static_cast<std::uint32_t>(index));
     }
     mesh.end_face(name);
   }
-  mesh.file_vertices = mesh.positions.size();
+  mesh.file_vertices = mesh.double_positions.size();
   return mesh;
 }
 

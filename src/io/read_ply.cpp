@@ -5,7 +5,9 @@
 // Other elements (edge, material, ...) are skipped in every encoding, lists
 // included. Scalar vertex properties other than x, y, z come back by name as
 // doubles: that is how labelled files (gt_facet, gt_fracture) and sherd's own
-// output (segment, fracture, edge, roughness) are read.
+// output (segment, fracture, edge, roughness) are read. Coordinates come back
+// as float when the file stores them as float (or narrower), as double when
+// it stores double, int or uint, and always as double from ascii.
 //
 // Speed: binary vertices stored as exactly `float x, y, z` are one memcpy,
 // other fixed-size records one memcpy per value at precomputed offsets, and
@@ -346,22 +348,35 @@ void BinaryReader::record(const Element& element, std::size_t index, OnScalar&& 
 
 void BinaryReader::vertices(const Element& vertex, const std::vector<VertexRole>& roles, ParsedMesh& mesh) {
   const std::size_t record_size = fixed_size(vertex);
+  // Coordinates typed double, int or uint are kept as double, others as float.
+  bool wide = false;
+  for (std::size_t i = 0; i < roles.size(); ++i) {
+    const Type type = vertex.properties[i].type;
+    wide |= roles[i].coordinate >= 0 && (type == Type::f64 || type == Type::i32 || type == Type::u32);
+  }
   if (record_size == 0) {
     // Vertex records with lists: walk each one.
-    reserve_large(mesh.positions, std::min<std::size_t>(vertex.count, remaining() / min_size(vertex)));
+    const std::size_t bound = std::min<std::size_t>(vertex.count, remaining() / min_size(vertex));
+    if (wide)
+      reserve_large(mesh.double_positions, bound);
+    else
+      reserve_large(mesh.positions, bound);
     for (std::size_t v = 0; v < vertex.count; ++v) {
-      Vec3 position = Vec3::Zero();
+      Eigen::Vector3d position = Eigen::Vector3d::Zero();
       record(
           vertex, v,
           [&](std::size_t i, const char* at) {
             const double x = value(vertex.properties[i].type, at);
             if (roles[i].coordinate >= 0)
-              position[roles[i].coordinate] = static_cast<float>(x);
+              position[roles[i].coordinate] = x;
             else
               push_back_large(*roles[i].extra, x);
           },
           [](std::size_t, std::size_t, const char*) {});
-      push_back_large(mesh.positions, position);
+      if (wide)
+        push_back_large(mesh.double_positions, position);
+      else
+        push_back_large(mesh.positions, Vec3(position.cast<float>()));
     }
     return;
   }
@@ -385,8 +400,13 @@ void BinaryReader::vertices(const Element& vertex, const std::vector<VertexRole>
     }
     offset += size_of(type);
   }
-  reserve_large(mesh.positions, n);
-  mesh.positions.resize(n);
+  if (wide) {
+    reserve_large(mesh.double_positions, n);
+    mesh.double_positions.resize(n);
+  } else {
+    reserve_large(mesh.positions, n);
+    mesh.positions.resize(n);
+  }
   const bool all_float =
       std::all_of(axis_type.begin(), axis_type.end(), [](Type t) { return t == Type::f32; });
   if (all_float && !swap_ && record_size == sizeof(Vec3) &&
@@ -400,8 +420,10 @@ void BinaryReader::vertices(const Element& vertex, const std::vector<VertexRole>
   }
   for (std::size_t v = 0; v < n; ++v) {
     const char* at = p_ + v * record_size;
-    Vec3& position = mesh.positions[v];
-    if (all_float) {
+    if (wide) {
+      for (int axis = 0; axis < 3; ++axis)
+        mesh.double_positions[v][axis] = value(axis_type[axis], at + axis_offset[axis]);
+    } else if (Vec3& position = mesh.positions[v]; all_float) {
       for (int axis = 0; axis < 3; ++axis) position[axis] = load<float>(at + axis_offset[axis]);
     } else {
       for (int axis = 0; axis < 3; ++axis)
@@ -520,15 +542,15 @@ void AsciiReader::vertices(const Element& vertex, const std::vector<VertexRole>&
   // Every value takes at least one character and one separator.
   const std::size_t bound = remaining() / (2 * vertex.properties.size()) + 1;
   const auto reserve = std::min<std::size_t>(vertex.count, bound);
-  reserve_large(mesh.positions, reserve);
+  reserve_large(mesh.double_positions, reserve);
   for (const VertexRole& role : roles)
     if (role.extra != nullptr) reserve_large(*role.extra, reserve);
   for (std::size_t v = 0; v < vertex.count; ++v) {
-    Vec3 position = Vec3::Zero();
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < roles.size(); ++i) {
       next(vertex, v);
       if (roles[i].coordinate >= 0) {
-        position[roles[i].coordinate] = number<float>("vertex coordinate");
+        position[roles[i].coordinate] = number<double>("vertex coordinate");
       } else if (roles[i].extra != nullptr) {
         push_back_large(*roles[i].extra, number<double>("vertex property"));
       } else {
@@ -538,7 +560,7 @@ void AsciiReader::vertices(const Element& vertex, const std::vector<VertexRole>&
         }
       }
     }
-    push_back_large(mesh.positions, position);
+    push_back_large(mesh.double_positions, position);
   }
 }
 
@@ -602,7 +624,7 @@ void read_elements(const Header& header, Reader& reader, ParsedMesh& mesh,
             name,
             fmt::format("header promises {} vertices, more than 32-bit indices can address", element.count));
       reader.vertices(element, vertex_roles(element, mesh, name), mesh);
-      mesh.file_vertices = mesh.positions.size();
+      mesh.file_vertices = mesh.vertex_count();
     } else if (element.name == "face") {
       if (std::exchange(seen_face, true)) throw InvalidInput(name, "PLY header has two face elements");
       reader.faces(element, corner_list_of(element, name), mesh);

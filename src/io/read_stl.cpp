@@ -1,7 +1,7 @@
-// STL reader, binary and ascii. STL stores every facet with its own three
-// corners, so corners are welded by exact position (SPEC stage 0): a hash
-// table keyed on the three float bit patterns gives each distinct position the
-// number of its first appearance. -0 and +0 are one position. Binary is
+// STL reader, binary (float coordinates) and ascii (read as double). STL
+// stores every facet with its own three corners, so corners are welded by
+// exact position (SPEC stage 0): a hash table keyed on the three coordinates'
+// bit patterns gives each distinct position the number of its first appearance. -0 and +0 are one position. Binary is
 // recognised by its size, 84 + 50·n bytes for the n facets its header
 // declares, before the "solid" test, because many binary writers begin the
 // 80-byte header with "solid" too.
@@ -10,6 +10,7 @@
 #include <bit>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "readers.h"
 
@@ -27,39 +28,44 @@ std::uint32_t load_u32(const char* p) {
   return bits;
 }
 
-/// Merges corners at the same position into one vertex numbered by first
-/// appearance (open addressing with linear probing over vertex numbers).
+/// Merges corners at the same position into one vertex of `positions`
+/// numbered by first appearance (open addressing with linear probing over
+/// vertex numbers). Position is Vec3 (binary) or Eigen::Vector3d (ascii).
+template <class Position>
 class Welder {
  public:
-  explicit Welder(ParsedMesh& mesh, std::size_t expected_vertices) : mesh_(mesh) {
+  Welder(std::vector<Position>& positions, std::size_t expected_vertices) : positions_(positions) {
     rehash(std::bit_ceil(std::max<std::size_t>(2 * expected_vertices, 64)));
   }
 
   /// The vertex at `position`, created when it is new.
-  std::uint32_t add(Vec3 position) {
-    for (int axis = 0; axis < 3; ++axis) position[axis] += 0.0f;  // -0 becomes +0
+  std::uint32_t add(Position position) {
+    for (int axis = 0; axis < 3; ++axis) position[axis] += 0;  // -0 becomes +0
     std::size_t slot = hash(position) & mask_;
     for (;; slot = (slot + 1) & mask_) {
       const std::uint32_t vertex = slots_[slot];
       if (vertex == empty) break;
-      if (std::memcmp(mesh_.positions[vertex].data(), position.data(), sizeof(Vec3)) == 0) return vertex;
+      if (std::memcmp(positions_[vertex].data(), position.data(), sizeof(Position)) == 0) return vertex;
     }
-    const auto vertex = static_cast<std::uint32_t>(mesh_.positions.size());
+    const auto vertex = static_cast<std::uint32_t>(positions_.size());
     slots_[slot] = vertex;
-    push_back_large(mesh_.positions, position);
-    if (2 * mesh_.positions.size() > slots_.size()) rehash(2 * slots_.size());
+    push_back_large(positions_, position);
+    if (2 * positions_.size() > slots_.size()) rehash(2 * slots_.size());
     return vertex;
   }
 
  private:
   static constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
+  using Bits = std::conditional_t<sizeof(Position) == 3 * sizeof(float), std::uint32_t, std::uint64_t>;
 
-  static std::size_t hash(const Vec3& position) {
-    std::uint32_t bits[3];
-    std::memcpy(bits, position.data(), sizeof bits);
-    std::uint64_t h = bits[0] * 0x9E3779B97F4A7C15ull;
-    h ^= bits[1] * 0xC2B2AE3D27D4EB4Full + (h >> 29);
-    h ^= bits[2] * 0x165667B19E3779F9ull + (h >> 31);
+  static std::size_t hash(const Position& position) {
+    std::uint64_t h = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      Bits bits;
+      std::memcpy(&bits, &position[axis], sizeof bits);
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+      h ^= h >> 29;
+    }
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 
@@ -68,20 +74,21 @@ class Welder {
     reserve_large(slots_, capacity);
     slots_.assign(capacity, empty);
     mask_ = capacity - 1;
-    for (std::size_t v = 0; v < mesh_.positions.size(); ++v) {
-      std::size_t slot = hash(mesh_.positions[v]) & mask_;
+    for (std::size_t v = 0; v < positions_.size(); ++v) {
+      std::size_t slot = hash(positions_[v]) & mask_;
       while (slots_[slot] != empty) slot = (slot + 1) & mask_;
       slots_[slot] = static_cast<std::uint32_t>(v);
     }
   }
 
-  ParsedMesh& mesh_;
+  std::vector<Position>& positions_;
   std::vector<std::uint32_t> slots_;
   std::size_t mask_ = 0;
 };
 
 /// The welded vertex of a corner of facet `facet`.
-std::uint32_t weld(Welder& welder, const Vec3& position, std::size_t facet,
+template <class Position>
+std::uint32_t weld(Welder<Position>& welder, const Position& position, std::size_t facet,
                    const std::filesystem::path& name) {
   if (!position.allFinite())
     throw InvalidInput(name, fmt::format("facet {} has a non-finite coordinate", facet));
@@ -103,7 +110,7 @@ ParsedMesh parse_binary(std::string_view bytes, const std::filesystem::path& nam
   // A closed scan has about half as many vertices as facets, an open one
   // more by half its boundary.
   reserve_large(mesh.positions, facets / 4 * 3 + 3);
-  Welder welder(mesh, facets / 2 + 3);
+  Welder<Vec3> welder(mesh.positions, facets / 2 + 3);
   const char* record = bytes.data() + header_bytes;
   for (std::size_t f = 0; f < facets; ++f, record += facet_bytes) {
     Triangle triangle;
@@ -127,7 +134,7 @@ ParsedMesh parse_ascii(std::string_view bytes, const std::filesystem::path& name
   ParsedMesh mesh;
   mesh.format = "stl-ascii";
   // An ascii facet takes about 250 bytes.
-  Welder welder(mesh, bytes.size() / 500);
+  Welder<Eigen::Vector3d> welder(mesh.double_positions, bytes.size() / 500);
   const char* const begin = bytes.data();
   const char* const end = begin + bytes.size();
   const auto misplaced = [&](const char* p, std::string_view problem) {
@@ -153,10 +160,10 @@ ParsedMesh parse_ascii(std::string_view bytes, const std::filesystem::path& name
       in_facet = false;
       mesh.end_face(name);
     } else if (word == "normal" || word == "vertex") {
-      Vec3 xyz;
+      Eigen::Vector3d xyz;
       for (int axis = 0; axis < 3; ++axis) {
         p = skip_spaces(p, end);
-        float value = 0;
+        double value = 0;
         const char* after = parse_field(p, end, value);
         if (after == nullptr)
           throw_malformed(name, begin, p, end, word == "vertex" ? "vertex" : "facet normal");
@@ -174,7 +181,7 @@ ParsedMesh parse_ascii(std::string_view bytes, const std::filesystem::path& name
   }
   if (in_facet) throw InvalidInput(name, fmt::format("truncated: facet {} has no endfacet", mesh.faces));
   mesh.file_vertices = corners;
-  mesh.welded_vertices = corners - mesh.positions.size();
+  mesh.welded_vertices = corners - mesh.double_positions.size();
   return mesh;
 }
 

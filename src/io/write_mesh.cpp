@@ -24,9 +24,9 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
          fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++);
 }
 
-template <class T>
-void put(std::ostream& out, T value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+/// Vertex v as written in float: origin + relative position, rounded once.
+Vec3 absolute(const Mesh& mesh, std::size_t v) {
+  return (mesh.origin + mesh.positions[v].cast<double>()).cast<float>();
 }
 
 }  // namespace
@@ -53,8 +53,11 @@ void write_file_atomically(const std::filesystem::path& path,
 }
 
 void write_ply(const std::filesystem::path& path, const Mesh& mesh,
-               std::span<const PlyVertexProperty> properties) {
+               std::span<const PlyVertexProperty> properties, std::span<const Eigen::Vector3d> double_positions) {
   const std::size_t n = mesh.vertex_count();
+  const bool as_double = !double_positions.empty();
+  if (as_double && double_positions.size() != n)
+    throw Error(fmt::format("{}: {} double positions for {} vertices", path.string(), double_positions.size(), n));
   for (const auto& property : properties) {
     std::visit([&](auto values) {
       if (values.size() != n)
@@ -63,10 +66,12 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
     }, property.values);
   }
   write_file_atomically(path, [&](std::ostream& out) {
+    const std::size_t position_bytes = as_double ? sizeof(Eigen::Vector3d) : sizeof(Vec3);
     std::string header = fmt::format(
         "ply\nformat binary_little_endian 1.0\ncomment written by sherd\n"
-        "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n", n);
-    std::size_t stride = 3 * sizeof(float);
+        "element vertex {}\nproperty {type} x\nproperty {type} y\nproperty {type} z\n", n,
+        fmt::arg("type", as_double ? "double" : "float"));
+    std::size_t stride = position_bytes;
     for (const auto& property : properties) {
       std::visit([&](auto values) {
         using T = typename decltype(values)::element_type;
@@ -89,8 +94,13 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
       const std::size_t count = std::min(block, n - first);
       char* cursor = buffer.data();
       for (std::size_t i = first; i < first + count; ++i) {
-        std::memcpy(cursor, mesh.positions[i].data(), 3 * sizeof(float));
-        cursor += 3 * sizeof(float);
+        if (as_double) {
+          std::memcpy(cursor, double_positions[i].data(), position_bytes);
+        } else {
+          const Vec3 p = absolute(mesh, i);
+          std::memcpy(cursor, p.data(), position_bytes);
+        }
+        cursor += position_bytes;
         for (const auto& property : properties) {
           std::visit([&](auto values) {
             std::memcpy(cursor, &values[i], sizeof values[i]);
@@ -116,7 +126,8 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
 }
 
 void write_obj_polylines(const std::filesystem::path& path, const Mesh& mesh,
-                         std::span<const std::vector<std::uint32_t>> polylines) {
+                         std::span<const std::vector<std::uint32_t>> polylines,
+                         std::span<const Eigen::Vector3d> double_positions) {
   // Only the vertices the lines use are written, renumbered in order of first
   // use, so the file opens as lines rather than as the whole point cloud.
   std::vector<std::uint32_t> obj_index(mesh.vertex_count(), 0);
@@ -130,9 +141,12 @@ void write_obj_polylines(const std::filesystem::path& path, const Mesh& mesh,
   write_file_atomically(path, [&](std::ostream& out) {
     fmt::memory_buffer text;
     fmt::format_to(std::back_inserter(text), "# sherd edge feature lines: {} polylines\n", polylines.size());
+    const auto print = [&](const auto& p) { fmt::format_to(std::back_inserter(text), "v {} {} {}\n", p.x(), p.y(), p.z()); };
     for (std::uint32_t v : used) {
-      const Vec3& p = mesh.positions[v];
-      fmt::format_to(std::back_inserter(text), "v {} {} {}\n", p.x(), p.y(), p.z());
+      if (double_positions.empty())
+        print(absolute(mesh, v));
+      else
+        print(double_positions[v]);
     }
     for (const auto& line : polylines) {
       text.push_back('l');

@@ -209,11 +209,11 @@ std::array<std::filesystem::path, 3> write_result(const std::filesystem::path& b
   if (ec) throw IoError(paths[2], "cannot remove the earlier result: " + ec.message());
   try {
     const auto start = std::chrono::steady_clock::now();
-    write_ply(paths[0], mesh, properties);
+    write_ply(paths[0], mesh, properties, c.input_positions);
     std::vector<std::vector<std::uint32_t>> polylines;
     polylines.reserve(r.lines.size());
     for (const auto& line : r.lines) polylines.push_back(line.vertices);
-    write_obj_polylines(paths[1], mesh, polylines);
+    write_obj_polylines(paths[1], mesh, polylines, c.input_positions);
     nlohmann::json report = result_report(mesh, r, c);
     report["timings_s"]["write"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string json = report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);

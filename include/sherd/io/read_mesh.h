@@ -1,7 +1,8 @@
 // Mesh readers: PLY (ascii, binary little/big endian), OBJ, OFF, STL (ascii
 // and binary), chosen by content first and extension second. Stage 0 of
-// SPEC: polygons are fan-triangulated, STL corners are welded by exact
-// position, triangles with a repeated corner or zero area are dropped and
+// SPEC: positions are re-centred for the analysis when the mesh is far from
+// 0, polygons are triangulated (fanned when convex, ear-clipped when not),
+// STL corners are welded by exact position, triangles with a repeated corner or zero area are dropped and
 // counted. Vertex order of the file is kept: mesh vertex i is file vertex i.
 #pragma once
 
@@ -29,8 +30,19 @@ struct CleaningReport {
 
 /// A loaded mesh with what cleaning did and, for PLY, every other scalar
 /// vertex property by name (gt_facet, gt_fracture, segment, ...).
+///
+/// `mesh.positions` are float, relative to `mesh.origin`: 0 for a mesh within
+/// two of its widths of 0 along an axis, otherwise the centre of its box
+/// (rounded so that float input comes back exactly, see read_mesh.cpp).
+/// What the file stores is kept for writing back unchanged: float positions
+/// are origin + positions exactly; double ones are kept in `input_positions`.
 struct LoadedMesh {
   Mesh mesh;
+  /// The file's positions when it stores them as double, else empty. Double
+  /// are: the text formats (OBJ, OFF, ascii PLY and STL), whose decimals
+  /// parse to the nearest double, and PLY coordinates typed double, int or
+  /// uint. sherd's outputs write these positions back as double.
+  std::vector<Eigen::Vector3d> input_positions;
   CleaningReport cleaning;
   std::map<std::string, std::vector<double>> vertex_properties;
 };

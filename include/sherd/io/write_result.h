@@ -10,6 +10,7 @@
 
 #include <array>
 #include <filesystem>
+#include <span>
 #include <vector>
 
 namespace sherd {
@@ -17,6 +18,9 @@ namespace sherd {
 /// What the report says about where the result came from.
 struct ResultContext {
   std::filesystem::path input;
+  /// The input's double positions (LoadedMesh::input_positions), written
+  /// back as double; empty: the mesh's own, as float.
+  std::span<const Eigen::Vector3d> input_positions;
   CleaningReport cleaning;
   SegmentParams params;
   double mean_edge = 0;
