@@ -97,10 +97,15 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const PreparedScan prepared = prepare(loaded.mesh, params);
+  RepairedMesh repaired = repair_for_analysis(loaded.mesh);
+  const double repair_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - read_seconds;
+  const PreparedScan prepared = prepare(repaired.mesh, params);
+  repaired.mesh = Mesh{};  // prepared holds its own copy
   SegmentResult result = segment(prepared, params);
+  map_to_input(result, repaired);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
-  result.timings.insert(result.timings.begin(), {"read", read_seconds});
+  result.timings.insert(result.timings.begin(), {{"read", read_seconds}, {"repair", repair_seconds}});
   ResultContext context{input, loaded.input_positions, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   make_folder(results.parent_path());
@@ -116,6 +121,8 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   for (auto f : result.fracture) fracture += f;
   std::string line = fmt::format("{}: {} faces ({} fracture), {} edge lines, {:.2f} s", input.string(),
                                  result.labels.count, fracture, result.lines.size(), seconds);
+  if (result.welded_vertices) line += fmt::format("; welded {} coincident vertices", result.welded_vertices);
+  if (result.flipped_triangles) line += fmt::format("; re-oriented {} triangles", result.flipped_triangles);
   for (const auto& warning : result.warnings) line += fmt::format("; warning: {}", warning);
   return line;
 }

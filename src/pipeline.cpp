@@ -473,10 +473,41 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
   return r;
 }
 
+void map_to_input(SegmentResult& r, const RepairedMesh& repaired) {
+  r.welded_vertices = repaired.welded_vertices;
+  r.flipped_triangles = repaired.flipped_triangles;
+  if (repaired.welded_vertices == 0) return;  // then analysis vertex v is input vertex v
+  const std::vector<std::uint32_t>& analysis = repaired.analysis_vertex;
+  const auto per_input_vertex = [&](auto& values) {
+    std::remove_reference_t<decltype(values)> mapped(analysis.size());
+    for (std::size_t v = 0; v < analysis.size(); ++v) mapped[v] = values[analysis[v]];
+    values = std::move(mapped);
+  };
+  per_input_vertex(r.labels.face_of_vertex);
+  per_input_vertex(r.roughness);
+  if (!r.fit_residual.empty()) per_input_vertex(r.fit_residual);
+  per_input_vertex(r.rough);
+  per_input_vertex(r.edge);
+  std::vector<std::uint32_t> first_input(analysis.size() - repaired.welded_vertices);
+  for (std::size_t v = analysis.size(); v-- > 0;) first_input[analysis[v]] = static_cast<std::uint32_t>(v);
+  for (EdgeLine& line : r.lines)
+    for (std::uint32_t& v : line.vertices) v = first_input[v];
+  for (FaceDescriptor& face : r.faces) face.vertex_count = 0;
+  for (const std::int32_t f : r.labels.face_of_vertex)
+    if (f >= 0) ++r.faces[f].vertex_count;
+}
+
 SegmentResult segment(const Mesh& mesh, const SegmentParams& params) {
-  const PreparedScan prepared = prepare(mesh, params);
+  validate(params);
+  const auto start = std::chrono::steady_clock::now();
+  RepairedMesh repaired = repair_for_analysis(mesh);
+  const double repair_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const PreparedScan prepared = prepare(repaired.mesh, params);
+  repaired.mesh = Mesh{};  // prepared holds its own copy
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
+  result.timings.insert(result.timings.begin(), {"repair", repair_seconds});
+  map_to_input(result, repaired);
   return result;
 }
 

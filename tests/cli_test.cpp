@@ -91,6 +91,9 @@ TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
   const CliRun r = sherd("segment " + in.string() + " -o " + (dir_ / "out").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("frag.ply: 6 faces (1 fracture)"), std::string::npos) << r.out;
+  // Repairs are mentioned only when there were some.
+  EXPECT_EQ(r.out.find("welded"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("re-oriented"), std::string::npos) << r.out;
   const std::string ply = slurp(dir_ / "out" / "frag.segmented.ply");
   for (const char* line : {"format binary_little_endian 1.0", "property float x", "property int segment",
                            "property uchar fracture", "property uchar edge", "property float roughness",
@@ -102,6 +105,8 @@ TEST_F(Cli, SegmentWritesTheThreeFilesOfTheContract) {
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "frag.json"));
   EXPECT_EQ(report["summary"]["faces"], 6);
   EXPECT_EQ(report["summary"]["fracture_faces"], 1);
+  EXPECT_EQ(report["cleaning"]["welded_vertices"], 0);
+  EXPECT_EQ(report["cleaning"]["flipped_triangles"], 0);
   // The outline of the rough top is its rim, 2·(1 + 0.8) = 3.6 long; a
   // corner where the seam wobbles may cut one of its four sides in two.
   double outline = 0;
@@ -418,6 +423,36 @@ TEST_F(Cli, FragmentFarFromTheOriginGetsTheLabelsItGetsAtTheOrigin) {
   EXPECT_EQ(far_out.input_positions, far);
   for (const char* property : {"segment", "fracture", "edge"})
     EXPECT_EQ(far_out.vertex_properties.at(property), at_zero.vertex_properties.at(property)) << property;
+}
+
+TEST_F(Cli, UnweldedMixedOrientationMeshIsRepairedForTheAnalysisOnly) {
+  // As textured scans are exported (every triangle its own corners) and as
+  // merged repairs leave them (every other triangle turned over): the box
+  // with a rough top still gives its six faces, the repairs are reported,
+  // and the output keeps the input's vertices and triangles.
+  const Mesh box = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0).mesh();
+  Mesh loose;
+  for (std::size_t t = 0; t < box.triangle_count(); ++t) {
+    const auto first = static_cast<std::uint32_t>(loose.positions.size());
+    for (const std::uint32_t c : box.triangles[t]) loose.positions.push_back(box.positions[c]);
+    loose.triangles.push_back(t % 2 ? Triangle{first, first + 2, first + 1} : Triangle{first, first + 1, first + 2});
+  }
+  write_ply(dir_ / "in" / "loose.ply", loose, {});
+  const CliRun r = sherd("segment " + (dir_ / "in" / "loose.ply").string() + " -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t welded = loose.vertex_count() - box.vertex_count(), turned = box.triangle_count() / 2;
+  EXPECT_NE(r.out.find("loose.ply: 6 faces (1 fracture)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(fmt::format("; welded {} coincident vertices", welded)), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(fmt::format("; re-oriented {} triangles", turned)), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "loose.json"));
+  EXPECT_EQ(report["cleaning"]["welded_vertices"], welded);
+  EXPECT_EQ(report["cleaning"]["flipped_triangles"], turned);
+  for (const auto& line : report["lines"])
+    for (const auto& v : line["vertices"]) EXPECT_LT(v.get<std::size_t>(), loose.vertex_count());
+  const LoadedMesh written = read_mesh(dir_ / "out" / "loose.segmented.ply");
+  EXPECT_EQ(written.mesh.positions, loose.positions);
+  EXPECT_EQ(written.mesh.triangles, loose.triangles);
 }
 
 /// One bad input: the run fails, stderr is one line naming the file and

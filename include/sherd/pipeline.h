@@ -18,6 +18,7 @@
 #include "sherd/edge_lines.h"
 #include "sherd/face_types.h"
 #include "sherd/faces.h"
+#include "sherd/input_repair.h"
 #include "sherd/merging.h"
 #include "sherd/noise_faces.h"
 #include "sherd/region_growing.h"
@@ -168,6 +169,8 @@ struct SegmentResult {
   std::vector<PieceReport> pieces;         ///< the analysed pieces, largest first
   std::size_t small_pieces = 0;            ///< pieces too small to analyse
   StageCounts counts;
+  std::size_t welded_vertices = 0;         ///< input vertices the analysis merged (map_to_input)
+  std::size_t flipped_triangles = 0;       ///< triangles the analysis turned (map_to_input)
   std::vector<std::string> warnings;
   StageTimings timings;
 };
@@ -197,7 +200,17 @@ inline constexpr std::size_t min_piece_vertices = 100;
 /// `prepared` was made with, or a parameter is out of range.
 [[nodiscard]] SegmentResult segment(const PreparedScan& prepared, const SegmentParams& params = {});
 
-/// prepare + segment.
+/// Maps a result computed on `repaired.mesh` back to the input mesh it was
+/// repaired from: every input vertex gets the labels, roughness and edge
+/// flag of its analysis vertex, a line runs over the first input vertex of
+/// each of its analysis vertices, face vertex counts count input vertices,
+/// and the repair counts are recorded. Triangles and face ids are unchanged
+/// (analysis vertices are numbered in input order). Reads only
+/// `analysis_vertex` and the counts: repaired.mesh may be released before.
+void map_to_input(SegmentResult& result, const RepairedMesh& repaired);
+
+/// repair_for_analysis + prepare + segment + map_to_input: the result is on
+/// the vertices of `mesh`.
 [[nodiscard]] SegmentResult segment(const Mesh& mesh, const SegmentParams& params = {});
 
 /// Checks every parameter's range.

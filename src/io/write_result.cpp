@@ -123,7 +123,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
   report["cleaning"] = {{"format", c.cleaning.format},
                         {"file_vertices", c.cleaning.file_vertices},
                         {"file_faces", c.cleaning.file_faces},
-                        {"welded_vertices", c.cleaning.welded_vertices},
+                        {"welded_vertices", c.cleaning.welded_vertices + r.welded_vertices},
+                        {"flipped_triangles", r.flipped_triangles},
                         {"dropped_repeated_corner", c.cleaning.dropped_repeated_corner},
                         {"dropped_zero_area", c.cleaning.dropped_zero_area},
                         {"unreferenced_vertices", c.cleaning.unreferenced_vertices}};

@@ -33,7 +33,9 @@ struct ResultContext {
 [[nodiscard]] std::array<std::uint8_t, 3> face_colour(std::int32_t face, bool fracture);
 
 /// The JSON report: parameters (with the automatic ones), mesh statistics,
-/// cleaning, per-face descriptors, per-line faces/kind/length/vertices,
+/// cleaning (what loading dropped, and the vertices welded — STL's on
+/// reading, the others' for the analysis — and triangles the analysis
+/// re-oriented), per-face descriptors, per-line faces/kind/length/vertices,
 /// per-stage timings and warnings.
 [[nodiscard]] nlohmann::json result_report(const Mesh& mesh, const SegmentResult& result, const ResultContext& context);
 

@@ -1,0 +1,52 @@
+// Stage 0, second half — repairing a scan for the analysis (SPEC "Bad
+// input": everyday messy files are valid input). The input mesh is left as it
+// is, because the outputs keep its vertices and triangles; the analysis runs
+// on a repaired copy, and `analysis_vertex` maps its results back.
+//
+// Welding. Exporters of textured scans split vertices along texture seams,
+// and some write every triangle with its own three corners: region growing
+// then sees one face per seam patch or per triangle. Referenced vertices at
+// exactly the same position (-0 is +0) become one analysis vertex, numbered
+// by first appearance, so analysis order follows input order. Unreferenced
+// vertices stay vertices of their own, so they stay unlabelled.
+//
+// Orientation. Meshes repaired or merged from several sources mix triangle
+// orientations, and normals of flipped triangles cancel their neighbours'.
+// Breadth first over manifold edges (edges of exactly two triangles) from
+// the lowest-numbered triangle of each piece, every triangle is turned to
+// agree with the one it was reached from. Each piece then faces outward: a
+// closed piece (no open-boundary edge) so that its signed volume is
+// positive, an open one as most of its triangles did in the input.
+//
+// Both are linear in the mesh: a hash table on the exact positions, and a
+// breadth-first search over the vertex–triangle adjacency.
+#pragma once
+
+#include "sherd/mesh.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sherd {
+
+/// The mesh the analysis runs on and how it relates to the input.
+struct RepairedMesh {
+  Mesh mesh;  ///< welded and oriented; triangle t is input triangle t, same origin
+  std::vector<std::uint32_t> analysis_vertex;  ///< per input vertex, its vertex in `mesh`
+  std::size_t welded_vertices = 0;    ///< input vertices merged into an earlier one
+  std::size_t flipped_triangles = 0;  ///< triangles turned to agree with their piece
+};
+
+/// Welds the referenced vertices of `input` that share a position; the
+/// triangles keep their order and orientation.
+[[nodiscard]] RepairedMesh weld_coincident_vertices(const Mesh& input);
+
+/// Orients the triangles of `mesh` consistently per piece, outward (see
+/// the top of the file), in place. Returns how many were flipped.
+std::size_t orient_consistently(Mesh& mesh);
+
+/// weld_coincident_vertices, then orient_consistently on the welded mesh.
+[[nodiscard]] RepairedMesh repair_for_analysis(const Mesh& input);
+
+}  // namespace sherd

@@ -1,0 +1,131 @@
+#include "sherd/input_repair.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <limits>
+
+namespace sherd {
+namespace {
+
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+/// A 64-bit hash of the three coordinates' bit patterns.
+std::uint64_t position_hash(const Vec3& p) {
+  std::uint32_t bits[3];
+  std::memcpy(bits, p.data(), sizeof bits);
+  std::uint64_t h = (bits[0] * 0x9E3779B97F4A7C15ull) ^ (bits[1] * 0xC2B2AE3D27D4EB4Full);
+  h = (h ^ (h >> 31)) + bits[2] * 0x165667B19E3779F9ull;
+  return h ^ (h >> 29);
+}
+
+/// Whether triangle t, as stored, runs from a to b along one of its edges.
+bool runs_from_to(const Triangle& t, std::uint32_t a, std::uint32_t b) {
+  return (t[0] == a && t[1] == b) || (t[1] == a && t[2] == b) || (t[2] == a && t[0] == b);
+}
+
+}  // namespace
+
+RepairedMesh weld_coincident_vertices(const Mesh& input) {
+  const std::size_t n = input.vertex_count();
+  std::vector<std::uint8_t> used(n, 0);
+  for (const Triangle& t : input.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
+
+  RepairedMesh out;
+  out.mesh.origin = input.origin;
+  out.mesh.positions.reserve(n);
+  out.analysis_vertex.resize(n);
+  // Open addressing with linear probing. A slot holds an analysis vertex in
+  // its low half and its hash's high bits in the high half, so a probe reads
+  // a position only when those agree.
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
+  constexpr std::uint64_t empty = ~std::uint64_t{0};
+  std::vector<std::uint64_t> slots(capacity, empty);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vec3 p = input.positions[v] + Vec3::Zero();  // -0 becomes +0
+    const std::uint64_t hash = position_hash(p), tag = hash & ~std::uint64_t{none};
+    std::size_t slot = hash & (capacity - 1);
+    if (used[v]) {
+      for (; slots[slot] != empty; slot = (slot + 1) & (capacity - 1))
+        if ((slots[slot] & ~std::uint64_t{none}) == tag && out.mesh.positions[slots[slot] & none] == p) break;
+      if (slots[slot] != empty) {
+        out.analysis_vertex[v] = static_cast<std::uint32_t>(slots[slot] & none);
+        ++out.welded_vertices;
+        continue;
+      }
+    }
+    const auto vertex = static_cast<std::uint32_t>(out.mesh.positions.size());
+    if (used[v]) slots[slot] = tag | vertex;
+    out.analysis_vertex[v] = vertex;
+    out.mesh.positions.push_back(p);
+  }
+  out.mesh.triangles.resize(input.triangle_count());
+  for (std::size_t t = 0; t < input.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) out.mesh.triangles[t][k] = out.analysis_vertex[input.triangles[t][k]];
+  return out;
+}
+
+std::size_t orient_consistently(Mesh& mesh) {
+  const std::size_t count = mesh.triangle_count();
+  const Csr around = vertex_triangles(mesh);
+  std::vector<std::uint8_t> flip(count, 0), reached(count, 0);
+  std::vector<std::uint32_t> queue;
+  queue.reserve(count);
+  std::size_t flipped = 0;
+  for (std::size_t seed = 0; seed < count; ++seed) {
+    if (reached[seed]) continue;
+    const std::size_t first = queue.size();
+    queue.push_back(static_cast<std::uint32_t>(seed));
+    reached[seed] = 1;
+    bool closed = true;
+    double volume = 0;  // six times the signed volume, about the seed's first corner
+    const Eigen::Vector3d base = mesh.positions[mesh.triangles[seed][0]].cast<double>();
+    for (std::size_t i = first; i < queue.size(); ++i) {
+      const std::uint32_t t = queue[i];
+      Triangle corners = mesh.triangles[t];
+      if (flip[t]) std::swap(corners[1], corners[2]);
+      const auto at = [&](int k) { return Eigen::Vector3d(mesh.positions[corners[k]].cast<double>() - base); };
+      volume += at(0).dot(at(1).cross(at(2)));
+      for (int k = 0; k < 3; ++k) {
+        // The edge a→b of t as oriented; a neighbour agrees when it runs b→a.
+        // The triangles on the edge: those around both a and b. Rows hold a
+        // handful of triangles; comparing all pairs beats a branchy merge.
+        const std::uint32_t a = corners[k], b = corners[(k + 1) % 3];
+        std::uint32_t other = none;
+        int sharing = 0;
+        for (const std::uint32_t x : around[a]) {
+          int hits = 0;
+          for (const std::uint32_t y : around[b]) hits += x == y;
+          hits = x == t ? 0 : hits;
+          sharing += hits;
+          other = hits ? x : other;
+        }
+        if (sharing == 0) closed = false;
+        if (sharing != 1 || reached[other]) continue;
+        reached[other] = 1;
+        flip[other] = runs_from_to(mesh.triangles[other], a, b);
+        queue.push_back(other);
+      }
+    }
+    // The piece is queue[first, end): turn it all over when it faces inward.
+    std::size_t turned = 0;
+    for (std::size_t i = first; i < queue.size(); ++i) turned += flip[queue[i]];
+    const std::size_t size = queue.size() - first;
+    if (closed ? volume < 0 : 2 * turned > size) {
+      for (std::size_t i = first; i < queue.size(); ++i) flip[queue[i]] ^= 1;
+      turned = size - turned;
+    }
+    flipped += turned;
+  }
+  for (std::size_t t = 0; t < count; ++t)
+    if (flip[t]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  return flipped;
+}
+
+RepairedMesh repair_for_analysis(const Mesh& input) {
+  RepairedMesh repaired = weld_coincident_vertices(input);
+  repaired.flipped_triangles = orient_consistently(repaired.mesh);
+  return repaired;
+}
+
+}  // namespace sherd

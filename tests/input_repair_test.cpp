@@ -1,0 +1,160 @@
+// Welding and orientation for the analysis, on meshes whose repaired form is
+// known exactly: the 12-triangle cube with its own corners per triangle welds
+// to its 8 vertices; a finely triangulated box with a rough top, unwelded per
+// triangle or split along its sides (texture seams), segments into the same
+// six faces as when welded; with half its triangles flipped it is turned back
+// into exactly the box, and so is the box turned inside out; an open sheet
+// keeps the orientation most of its triangles had.
+#include "sherd/input_repair.h"
+
+#include "sherd/pipeline.h"
+
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <tuple>
+
+namespace sherd {
+namespace {
+
+/// `mesh` with every triangle carrying its own three corners.
+Mesh own_corners(const Mesh& mesh) {
+  Mesh out;
+  for (const Triangle& t : mesh.triangles) {
+    const auto first = static_cast<std::uint32_t>(out.positions.size());
+    for (const std::uint32_t c : t) out.positions.push_back(mesh.positions[c]);
+    out.triangles.push_back({first, first + 1, first + 2});
+  }
+  return out;
+}
+
+/// A box mesh split along its six sides, as a textured export splits it
+/// along texture seams: a vertex gets one copy per side it lies on. A
+/// triangle's side is the axis and sign of its normal.
+Mesh split_sides(const Mesh& mesh) {
+  Mesh out;
+  std::map<std::pair<std::uint32_t, int>, std::uint32_t> copy;
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3 normal =
+        (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]);
+    int axis = 0;
+    normal.cwiseAbs().maxCoeff(&axis);
+    const int side = 2 * axis + (normal[axis] > 0);
+    Triangle split;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, inserted] = copy.try_emplace({t[k], side}, static_cast<std::uint32_t>(out.positions.size()));
+      if (inserted) out.positions.push_back(mesh.positions[t[k]]);
+      split[k] = it->second;
+    }
+    out.triangles.push_back(split);
+  }
+  return out;
+}
+
+/// `mesh` with triangle t turned over where `turn(t)`.
+template <class Turn>
+Mesh flipped(Mesh mesh, Turn turn) {
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (turn(t)) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  return mesh;
+}
+
+std::size_t count_fracture(const SegmentResult& r) {
+  std::size_t n = 0;
+  for (auto f : r.fracture) n += f;
+  return n;
+}
+
+TEST(InputRepair, CubeWhoseTrianglesCarryTheirOwnCornersWeldsToEightVertices) {
+  const Mesh cube = test::box(1.0, 1.0, 1.0, 1.0).mesh();
+  ASSERT_EQ(cube.vertex_count(), 8u);
+  ASSERT_EQ(cube.triangle_count(), 12u);
+  Mesh loose = own_corners(cube);
+  loose.positions.push_back(cube.positions[0]);  // unreferenced: not welded
+  const RepairedMesh welded = weld_coincident_vertices(loose);
+  EXPECT_EQ(welded.welded_vertices, 36u - 8u);
+  ASSERT_EQ(welded.mesh.vertex_count(), 8u + 1u);
+  EXPECT_EQ(welded.analysis_vertex.back(), 8u);
+  for (std::size_t t = 0; t < 12; ++t)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(welded.analysis_vertex[3 * t + k], welded.mesh.triangles[t][k]);
+      EXPECT_EQ(welded.mesh.positions[welded.mesh.triangles[t][k]], cube.positions[cube.triangles[t][k]]);
+    }
+  // Welding leaves orientation alone; the cube is closed and outward already.
+  Mesh oriented = welded.mesh;
+  EXPECT_EQ(orient_consistently(oriented), 0u);
+  EXPECT_EQ(oriented.triangles, welded.mesh.triangles);
+}
+
+TEST(InputRepair, UnweldedBoxSegmentsIntoTheSixFacesOfTheWeldedBox) {
+  const Mesh box = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0).mesh();
+  const SegmentResult reference = segment(box);
+  ASSERT_EQ(reference.labels.count, 6);
+  ASSERT_EQ(count_fracture(reference), 1u);
+  for (const Mesh& loose : {own_corners(box), split_sides(box)}) {
+    const SegmentResult r = segment(loose);
+    EXPECT_EQ(r.welded_vertices, loose.vertex_count() - box.vertex_count());
+    EXPECT_EQ(r.labels.count, 6);
+    EXPECT_EQ(count_fracture(r), 1u);
+    // Every input vertex is labelled, copies at one position alike, and the
+    // lines run over input vertices.
+    ASSERT_EQ(r.labels.face_of_vertex.size(), loose.vertex_count());
+    std::map<std::tuple<float, float, float>, std::int32_t> face_at;
+    for (std::size_t v = 0; v < loose.vertex_count(); ++v) {
+      const Vec3& p = loose.positions[v];
+      const auto [it, inserted] = face_at.try_emplace({p.x(), p.y(), p.z()}, r.labels.face_of_vertex[v]);
+      EXPECT_EQ(it->second, r.labels.face_of_vertex[v]) << "vertex " << v;
+    }
+    std::size_t counted = 0;
+    for (const FaceDescriptor& face : r.faces) counted += face.vertex_count;
+    EXPECT_EQ(counted, loose.vertex_count());
+    for (const EdgeLine& line : r.lines)
+      for (const std::uint32_t v : line.vertices) EXPECT_LT(v, loose.vertex_count());
+  }
+}
+
+TEST(InputRepair, BoxWithHalfItsTrianglesFlippedIsTheBoxAgain) {
+  const Mesh box = test::box_with_rough_top(1.0, 0.8, 0.5, 0.04, 1.0).mesh();
+  Mesh mixed = flipped(box, [](std::size_t t) { return t % 2 == 1; });
+  EXPECT_EQ(orient_consistently(mixed), box.triangle_count() / 2);
+  EXPECT_EQ(mixed.triangles, box.triangles);
+  const SegmentResult reference = segment(box);
+  const SegmentResult r = segment(flipped(box, [](std::size_t t) { return t % 2 == 1; }));
+  EXPECT_EQ(r.flipped_triangles, box.triangle_count() / 2);
+  EXPECT_EQ(r.labels.face_of_vertex, reference.labels.face_of_vertex);
+  EXPECT_EQ(r.fracture, reference.fracture);
+}
+
+TEST(InputRepair, ClosedPiecesTurnOutwardEachOnItsOwn) {
+  // Two boxes in one mesh, the second inside out: only it turns.
+  Mesh two = test::box(1.0, 1.0, 1.0, 0.25).mesh();
+  const std::size_t half = two.triangle_count();
+  const Mesh original = two;
+  for (std::size_t t = 0; t < half; ++t) {
+    Triangle copy = original.triangles[t];
+    for (std::uint32_t& c : copy) c += static_cast<std::uint32_t>(original.vertex_count());
+    two.triangles.push_back({copy[0], copy[2], copy[1]});
+  }
+  for (const Vec3& p : original.positions) two.positions.push_back(p + Vec3(3, 0, 0));
+  Mesh expected = two;
+  expected = flipped(expected, [&](std::size_t t) { return t >= half; });
+  EXPECT_EQ(orient_consistently(two), half);
+  EXPECT_EQ(two.triangles, expected.triangles);
+}
+
+TEST(InputRepair, OpenSheetKeepsTheOrientationMostOfItsTrianglesHad) {
+  Mesh sheet = test::box(1.0, 1.0, 1.0, 0.1).mesh();
+  sheet.triangles.resize(2 * 10 * 10);  // the −z side only: open
+  const std::size_t count = sheet.triangle_count();
+  Mesh third = flipped(sheet, [](std::size_t t) { return t % 3 == 0; });
+  EXPECT_EQ(orient_consistently(third), count / 3 + 1);  // t = 0, 3, ..., 198
+  EXPECT_EQ(third.triangles, sheet.triangles);
+  Mesh most = flipped(sheet, [](std::size_t t) { return t % 3 != 0; });
+  EXPECT_EQ(orient_consistently(most), count / 3 + 1);
+  EXPECT_EQ(most.triangles, flipped(sheet, [](std::size_t) { return true; }).triangles);
+}
+
+}  // namespace
+}  // namespace sherd
