@@ -20,6 +20,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace sherd {
 namespace {
 
@@ -34,7 +36,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("sherd-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("sherd-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "in");
   }
