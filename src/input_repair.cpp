@@ -1,5 +1,8 @@
 #include "sherd/input_repair.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -67,7 +70,31 @@ RepairedMesh weld_coincident_vertices(const Mesh& input) {
 
 std::size_t orient_consistently(Mesh& mesh) {
   const std::size_t count = mesh.triangle_count();
-  const Csr around = vertex_triangles(mesh);
+  // across[3t + k]: the triangle on the other side of edge k (corners k, k+1)
+  // of t; `none` on an open boundary, `several` on a non-manifold edge.
+  // Rows of the vertex–triangle adjacency hold a handful of triangles, so
+  // comparing all pairs of two rows beats a branchy merge. Each triangle is
+  // independent: this, the costly part, runs in parallel.
+  constexpr std::uint32_t several = none - 1;
+  std::vector<std::uint32_t> across(3 * count);
+  {
+    const Csr around = vertex_triangles(mesh);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const auto& range) {
+      for (std::size_t t = range.begin(); t != range.end(); ++t)
+        for (int k = 0; k < 3; ++k) {
+          std::uint32_t other = none;
+          int sharing = 0;
+          for (const std::uint32_t x : around[mesh.triangles[t][k]]) {
+            int hits = 0;
+            for (const std::uint32_t y : around[mesh.triangles[t][(k + 1) % 3]]) hits += x == y;
+            hits = x == t ? 0 : hits;
+            sharing += hits;
+            other = hits ? x : other;
+          }
+          across[3 * t + k] = sharing <= 1 ? other : several;
+        }
+    });
+  }
   std::vector<std::uint8_t> flip(count, 0), reached(count, 0);
   std::vector<std::uint32_t> queue;
   queue.reserve(count);
@@ -82,29 +109,19 @@ std::size_t orient_consistently(Mesh& mesh) {
     const Eigen::Vector3d base = mesh.positions[mesh.triangles[seed][0]].cast<double>();
     for (std::size_t i = first; i < queue.size(); ++i) {
       const std::uint32_t t = queue[i];
-      Triangle corners = mesh.triangles[t];
-      if (flip[t]) std::swap(corners[1], corners[2]);
+      const Triangle& corners = mesh.triangles[t];
       const auto at = [&](int k) { return Eigen::Vector3d(mesh.positions[corners[k]].cast<double>() - base); };
-      volume += at(0).dot(at(1).cross(at(2)));
+      const double signed_volume = at(0).dot(at(1).cross(at(2)));
+      volume += flip[t] ? -signed_volume : signed_volume;
       for (int k = 0; k < 3; ++k) {
-        // The edge a→b of t as oriented; a neighbour agrees when it runs b→a.
-        // The triangles on the edge: those around both a and b. Rows hold a
-        // handful of triangles; comparing all pairs beats a branchy merge.
-        const std::uint32_t a = corners[k], b = corners[(k + 1) % 3];
-        std::uint32_t other = none;
-        int sharing = 0;
-        for (const std::uint32_t x : around[a]) {
-          int hits = 0;
-          for (const std::uint32_t y : around[b]) hits += x == y;
-          hits = x == t ? 0 : hits;
-          sharing += hits;
-          other = hits ? x : other;
-        }
-        if (sharing == 0) closed = false;
-        if (sharing != 1 || reached[other]) continue;
-        reached[other] = 1;
-        flip[other] = runs_from_to(mesh.triangles[other], a, b);
-        queue.push_back(other);
+        // t as stored runs a→b; the neighbour u agrees with t as oriented
+        // when, as oriented, it runs the other way.
+        const std::uint32_t u = across[3 * t + k];
+        if (u == none) closed = false;
+        if (u >= several || reached[u]) continue;
+        reached[u] = 1;
+        flip[u] = runs_from_to(mesh.triangles[u], corners[k], corners[(k + 1) % 3]) != flip[t];
+        queue.push_back(u);
       }
     }
     // The piece is queue[first, end): turn it all over when it faces inward.
