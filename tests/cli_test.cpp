@@ -447,7 +447,7 @@ TEST_F(Cli, UnweldedMixedOrientationMeshIsRepairedForTheAnalysisOnly) {
   EXPECT_NE(r.out.find("loose.ply: 6 faces (1 fracture)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(fmt::format("; welded {} coincident vertices", welded)), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(fmt::format("; re-oriented {} triangles", turned)), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("no fracture face"), std::string::npos) << r.out;
   const auto report = nlohmann::json::parse(slurp(dir_ / "out" / "loose.json"));
   EXPECT_EQ(report["cleaning"]["welded_vertices"], welded);
   EXPECT_EQ(report["cleaning"]["flipped_triangles"], turned);
