@@ -1,7 +1,8 @@
 // What the per-format mesh parsers share, private to src/io.
 //
 // Each parser (PLY, OBJ, OFF, STL) turns the file's bytes into a ParsedMesh:
-// positions in file order and the faces fan-triangulated as they are read.
+// positions in file order and the faces fan-triangulated as they are read
+// (polygons whose fan folds are triangulated again once positions are known).
 // Cleaning (index and coordinate checks, dropping degenerate triangles) is
 // done once for all formats in read_mesh.cpp, so every format answers bad
 // input with the same messages. The text helpers here let the ascii parsers read numbers with
@@ -15,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -54,18 +56,26 @@ template <class T>
   items.push_back(item);
 }
 
-/// A mesh as a file stores it, before cleaning: positions in file order and
-/// the faces fan-triangulated as they are read, their indices not yet checked.
+/// A mesh as a file stores it, before cleaning: positions in file order, as
+/// float or as double, and the faces fan-triangulated as they are read,
+/// their indices not yet checked.
 /// Triangles are stored directly (no polygon array) because at a million
 /// vertices every extra array costs more in fresh-page faults than in copying.
 struct ParsedMesh {
   std::string format;  ///< CleaningReport::format
+  /// Exactly one of the two position arrays is filled. Float: binary
+  /// PLY whose coordinates are float or narrower, binary STL. Double: the
+  /// text formats (their decimals parse to the nearest double) and PLY
+  /// coordinates typed double, int or uint (which float cannot all hold).
   std::vector<Vec3> positions;
+  std::vector<Eigen::Vector3d> double_positions;
   std::vector<Triangle> triangles;
   std::size_t faces = 0;            ///< polygons as stored
   std::size_t file_vertices = 0;    ///< as stored; STL: three per facet
   std::size_t welded_vertices = 0;  ///< STL corners merged into an earlier one
   std::map<std::string, std::vector<double>> vertex_properties;
+
+  [[nodiscard]] std::size_t vertex_count() const { return positions.size() + double_positions.size(); }
 
   /// Adds a face of exactly three corners.
   void add_triangle(const Triangle& triangle) {
@@ -87,6 +97,12 @@ struct ParsedMesh {
   /// Closes the face whose corners add_corner received.
   /// \throw InvalidInput when it has fewer than three corners.
   void end_face(const std::filesystem::path& name);
+
+  /// Triangulates again, by ear clipping in its plane and into the same
+  /// triangle slots, every polygon whose fan would fold: one with a reflex
+  /// corner (read_polygons.cpp). A polygon with a corner out of range is
+  /// left for cleaning to report.
+  void triangulate_polygons(std::span<const Vec3> vertex_positions);
 
   /// The number in the file of the face that triangle t comes from.
   [[nodiscard]] std::size_t face_of(std::size_t triangle) const;
