@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   const sherd::LoadedMesh loaded = sherd::read_mesh(input);
   const sherd::SegmentParams params;
   const sherd::SegmentResult result = sherd::segment(loaded.mesh, params);
-  sherd::ResultContext context{input, loaded.cleaning, params, 0, 0};
+  sherd::ResultContext context{input, loaded.input_positions, loaded.cleaning, params, 0, 0};
   const auto out = std::filesystem::temp_directory_path() / "sherd_bench_render";
   std::filesystem::create_directories(out);
   const Timing sheet = median_of(runs, [&] { sherd::write_render(out, loaded.mesh, result, context); });

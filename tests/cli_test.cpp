@@ -1,6 +1,6 @@
 // End to end through the command line: `sherd segment` on files written
 // here, the file contract of its outputs, several inputs at once, saved
-// parameters, and one test per bad-input case of SPEC (a clear line naming
+// parameters, and one test per bad-input case (a clear line naming
 // the file, a non-zero exit, no output left behind).
 #include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
@@ -188,7 +188,7 @@ TEST_F(Cli, HelpListsEveryParameterWithItsDefault) {
 }
 
 TEST_F(Cli, OddButValidMeshesGiveAResultAndAWarning) {
-  // SPEC: one plane, a single triangle, two loose pieces and a non-manifold
+  // Odd but valid: one plane, a single triangle, two loose pieces and a non-manifold
   // fan are valid: each gets its three files, exit 0, and a warning.
   write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   write("fan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 0\nf 1 2 3\nf 1 2 4\nf 1 2 5\n");

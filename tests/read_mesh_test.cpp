@@ -1,8 +1,8 @@
 // The mesh readers on small files written by the tests: every format and
 // encoding reads a unit square, a fan-triangulated quad or a cube exactly;
 // PLY extra vertex properties come back by name; STL corners are welded;
-// cleaning counts what it drops; and every kind of bad input of SPEC
-// "Bad input" gives its typed error, one line naming the file and the problem.
+// cleaning counts what it drops; and every kind of bad input
+// gives its typed error, one line naming the file and the problem.
 #include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
 

@@ -1,5 +1,5 @@
-// Stage 0, second half — repairing a scan for the analysis (SPEC "Bad
-// input": everyday messy files are valid input). The input mesh is left as it
+// Stage 0, second half — repairing a scan for the analysis (docs/method.md, stage 0: everyday
+// messy files are valid input). The input mesh is left as it
 // is, because the outputs keep its vertices and triangles; the analysis runs
 // on a repaired copy, and `analysis_vertex` maps its results back.
 //

@@ -1,13 +1,13 @@
 // Reading a mesh: the whole file in one read, the format chosen by content
-// first and extension second, then the cleaning of SPEC stage 0 shared by all
+// first and extension second, then the cleaning of stage 0 (docs/method.md) shared by all
 // formats (whose parsers have already fan-triangulated the polygons): every
 // coordinate is checked and the positions are re-centred when the mesh is
 // far from 0, polygons whose fan folds are triangulated again by ear
 // clipping, every index is checked, triangles with a repeated corner or an
 // exactly zero cross product are dropped and counted, unreferenced vertices
 // are counted, and vertex order is kept.
-// Every problem is one InvalidInput or IoError line naming the file (SPEC
-// "Bad input"); face and vertex numbers in messages count from 0, in file
+// Every problem is one InvalidInput or IoError line naming the file (README,
+// "Segmenting your scans"); face and vertex numbers in messages count from 0, in file
 // order.
 #include "sherd/io/read_mesh.h"
 

@@ -1,6 +1,6 @@
 // STL reader, binary (float coordinates) and ascii (read as double). STL
 // stores every facet with its own three corners, so corners are welded by
-// exact position (SPEC stage 0): a hash table keyed on the three coordinates'
+// exact position (docs/method.md, stage 0): a hash table keyed on the three coordinates'
 // bit patterns gives each distinct position the number of its first appearance. -0 and +0 are one position. Binary is
 // recognised by its size, 84 + 50·n bytes for the n facets its header
 // declares, before the "solid" test, because many binary writers begin the

@@ -1,6 +1,6 @@
 // Mesh readers: PLY (ascii, binary little/big endian), OBJ, OFF, STL (ascii
 // and binary), chosen by content first and extension second. Stage 0 of
-// SPEC: positions are re-centred for the analysis when the mesh is far from
+// docs/method.md: positions are re-centred for the analysis when the mesh is far from
 // 0, polygons are triangulated (fanned when convex, ear-clipped when not),
 // STL corners are welded by exact position, triangles with a repeated corner or zero area are dropped and
 // counted. Vertex order of the file is kept: mesh vertex i is file vertex i.
