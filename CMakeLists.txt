@@ -41,8 +41,11 @@ add_library(sherd_core STATIC ${SHERD_CORE_SOURCES})
 add_library(sherd::sherd ALIAS sherd_core)
 set_target_properties(sherd_core PROPERTIES OUTPUT_NAME sherd EXPORT_NAME sherd POSITION_INDEPENDENT_CODE ON)
 target_compile_features(sherd_core PUBLIC cxx_std_20)
+# sherd/version.h, generated from project()'s VERSION.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/sherd/version.h @ONLY)
 target_include_directories(sherd_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(sherd_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt nlohmann_json::nlohmann_json
                       PNG::PNG ZLIB::ZLIB Freetype::Freetype $<BUILD_INTERFACE:sherd_warnings>)
 target_compile_definitions(sherd_core PRIVATE SHERD_FONT_DIR="${SHERD_FONT_DIR}")
@@ -92,6 +95,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS sherd_core EXPORT sherdTargets)
 install(TARGETS sherd_cli sherd_synth_cli)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/include/sherd/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sherd)
 install(EXPORT sherdTargets NAMESPACE sherd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)
 configure_package_config_file(cmake/sherdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sherdConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sherd)

@@ -2,6 +2,8 @@
 // faces, with their edge feature lines (Xun et al. 2015, extended).
 #include "commands.h"
 
+#include "sherd/version.h"
+
 #include <malloc.h>
 
 int main(int argc, char** argv) {
@@ -19,7 +21,7 @@ int main(int argc, char** argv) {
       "sherd: segments a scanned fragment into faces, tells original surface from fracture\n"
       "surface, and extracts the edge feature lines between faces."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "sherd 0.1.0");
+  app.set_version_flag("--version", std::string("sherd ") + sherd::version);
   sherd::cli::add_segment_command(app);
   sherd::cli::add_synth_forwarding(app);
   sherd::cli::add_eval_command(app);

@@ -7,6 +7,8 @@
 #include "raster.h"
 #include "text.h"
 
+#include "sherd/version.h"
+
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -496,7 +498,7 @@ RenderedSheet render_sheet(const PictureMesh& picture, const Mesh& mesh, const S
   // Header and warnings.
   const std::string name = c.input.filename().string();
   fonts.draw(image, L.pad, L.px(40), name, L.px(28), text_colour, text::Weight::bold);
-  const std::string credit = "sherd 0.1.0 · sherd segment --render";
+  const std::string credit = std::string("sherd ") + version + " · sherd segment --render";
   fonts.draw(image, width - L.pad - fonts.width(credit, L.px(14)), L.px(40), credit, L.px(14), dim_colour);
   for (std::size_t k = 0; k < r.warnings.size(); ++k) {
     const int by = L.header + static_cast<int>(k) * L.banner_line;

@@ -3,6 +3,7 @@
 #include "sherd/errors.h"
 #include "sherd/io/params_json.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/version.h"
 
 #include <fmt/format.h>
 
@@ -82,7 +83,7 @@ std::array<std::uint8_t, 3> face_colour(std::int32_t face, bool fracture) {
 nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const ResultContext& c) {
   using nlohmann::json;
   json report;
-  report["sherd_version"] = "0.1.0";
+  report["sherd_version"] = version;
   report["input"] = c.input.string();
   json params = params_to_json(c.params);
   params["roughness_threshold_used"] = r.threshold.value;
