@@ -5,6 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_WERROR=ON -DSHERD_VIEWER=ON >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_WERROR=ON -DSHERD_VIEWER=ON -DSHERD_BUILD_PYTHON=ON >/dev/null
 cmake --build build
 ctest --test-dir build --output-on-failure -j2

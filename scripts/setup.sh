@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   nodejs chromium
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

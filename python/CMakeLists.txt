@@ -1,0 +1,39 @@
+# The Python module `sherd` (issue 9): pybind11 and numpy from Debian, built
+# for Debian's /usr/bin/python3 unless Python_EXECUTABLE says otherwise. The
+# importable package lands in build/python/sherd/, so that
+# PYTHONPATH=build/python /usr/bin/python3 -c "import sherd" works.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+# The module links the static libraries, which must then be position-independent.
+set_target_properties(sherd_eval sherd_synth PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+set(SHERD_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+pybind11_add_module(sherd_python MODULE sherd_python.cpp)
+set_target_properties(sherd_python PROPERTIES OUTPUT_NAME _sherd LIBRARY_OUTPUT_DIRECTORY ${SHERD_PYTHON_DIR}/sherd)
+target_link_libraries(sherd_python PRIVATE sherd::sherd sherd_eval sherd_synth TBB::tbb fmt::fmt
+                      nlohmann_json::nlohmann_json sherd_warnings)
+# The pure-Python part of the package, copied next to the extension.
+file(GLOB SHERD_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sherd/*.py)
+foreach(file ${SHERD_PYTHON_FILES})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${SHERD_PYTHON_DIR}/sherd/${name} COPYONLY)
+endforeach()
+
+if(SHERD_BUILD_TESTS)
+  # The pytest suite (python/tests/), run with the interpreter the module is built for.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE SHERD_HAS_PYTEST
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(SHERD_HAS_PYTEST EQUAL 0)
+    add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python_module PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${SHERD_PYTHON_DIR};SHERD_CLI=$<TARGET_FILE:sherd_cli>;SHERD_REAL_DATA_DEFAULT=${CMAKE_SOURCE_DIR}/../shared/data/real")
+  else()
+    message(FATAL_ERROR "SHERD_BUILD_PYTHON with tests needs pytest and numpy for ${Python_EXECUTABLE} (scripts/setup.sh)")
+  endif()
+endif()
