@@ -32,8 +32,22 @@ if(SHERD_BUILD_TESTS)
     add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                         ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python_module PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${SHERD_PYTHON_DIR};SHERD_CLI=$<TARGET_FILE:sherd_cli>;SHERD_REAL_DATA_DEFAULT=${CMAKE_SOURCE_DIR}/../shared/data/real")
+      ENVIRONMENT "PYTHONPATH=${SHERD_PYTHON_DIR};SHERD_CLI=$<TARGET_FILE:sherd_cli>")
   else()
     message(FATAL_ERROR "SHERD_BUILD_PYTHON with tests needs pytest and numpy for ${Python_EXECUTABLE} (scripts/setup.sh)")
+  endif()
+endif()
+
+# The example on the real scans, where they are and matplotlib is.
+if(SHERD_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/real/brick_part02.obj)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import matplotlib" RESULT_VARIABLE SHERD_HAS_MATPLOTLIB
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(SHERD_HAS_MATPLOTLIB EQUAL 0)
+    add_test(NAME python_example_real_scans
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/segment_real_scans.py
+                     ${CMAKE_CURRENT_BINARY_DIR}/roughness_plots)
+    set_tests_properties(python_example_real_scans PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${SHERD_PYTHON_DIR};SHERD_REAL_DATA=${CMAKE_SOURCE_DIR}/../shared/data/real"
+      PASS_REGULAR_EXPRESSION "brick_part02: .* faces, threshold")
   endif()
 endif()
