@@ -97,15 +97,10 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RepairedMesh repaired = repair_for_analysis(loaded.mesh);
-  const double repair_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - read_seconds;
-  const PreparedScan prepared = prepare(repaired.mesh, params);
-  repaired.mesh = Mesh{};  // prepared holds its own copy
+  const PreparedScan prepared = prepare(loaded.mesh, params);
   SegmentResult result = segment(prepared, params);
-  map_to_input(result, repaired);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
-  result.timings.insert(result.timings.begin(), {{"read", read_seconds}, {"repair", repair_seconds}});
+  result.timings.insert(result.timings.begin(), {"read", read_seconds});
   ResultContext context{input, loaded.input_positions, loaded.cleaning, params, prepared.mean_edge, 0};
   context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   make_folder(results.parent_path());

@@ -331,7 +331,7 @@ std::unique_ptr<Result> run_segment(const PreparedScan& scan, const SegmentParam
     result = segment(scan, params);
   }
   if (with_prepare) result.timings.insert(result.timings.begin(), scan.timings.begin(), scan.timings.end());
-  ResultContext context{"", cleaning, params, scan.mean_edge, seconds_since(start)};
+  ResultContext context{"", {}, cleaning, params, scan.mean_edge, seconds_since(start)};
   return std::make_unique<Result>(std::move(result), std::move(context));
 }
 

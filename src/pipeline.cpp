@@ -121,6 +121,36 @@ std::size_t tiny_faces(const FaceLabels& labels) {
       std::count_if(size.begin(), size.end(), [&](std::size_t s) { return 100 * s < used; }));
 }
 
+/// Maps a result computed on the repaired mesh back to the input mesh it
+/// was repaired from: every input vertex gets the labels, roughness and
+/// edge flag of its analysis vertex, a line runs over the first input
+/// vertex of each of its analysis vertices, face vertex counts count input
+/// vertices, and the repair counts are recorded. Triangles and face ids are
+/// unchanged (analysis vertices are numbered in input order).
+void map_to_input(SegmentResult& r, const RepairedMesh& repaired) {
+  r.welded_vertices = repaired.welded_vertices;
+  r.flipped_triangles = repaired.flipped_triangles;
+  if (repaired.welded_vertices == 0) return;  // then analysis vertex v is input vertex v
+  const std::vector<std::uint32_t>& analysis = repaired.analysis_vertex;
+  const auto per_input_vertex = [&](auto& values) {
+    std::remove_reference_t<decltype(values)> mapped(analysis.size());
+    for (std::size_t v = 0; v < analysis.size(); ++v) mapped[v] = values[analysis[v]];
+    values = std::move(mapped);
+  };
+  per_input_vertex(r.labels.face_of_vertex);
+  per_input_vertex(r.roughness);
+  if (!r.fit_residual.empty()) per_input_vertex(r.fit_residual);
+  per_input_vertex(r.rough);
+  per_input_vertex(r.edge);
+  std::vector<std::uint32_t> first_input(analysis.size() - repaired.welded_vertices);
+  for (std::size_t v = analysis.size(); v-- > 0;) first_input[analysis[v]] = static_cast<std::uint32_t>(v);
+  for (EdgeLine& line : r.lines)
+    for (std::uint32_t& v : line.vertices) v = first_input[v];
+  for (FaceDescriptor& face : r.faces) face.vertex_count = 0;
+  for (const std::int32_t f : r.labels.face_of_vertex)
+    if (f >= 0) ++r.faces[f].vertex_count;
+}
+
 }  // namespace
 
 void validate(const SegmentParams& p) {
@@ -283,15 +313,18 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   return r;
 }
 
-PreparedScan prepare(const Mesh& mesh, const SegmentParams& params) {
+PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
   validate(params);
   PreparedScan p;
   p.resampling = params.resampling;
   auto& t = p.timings;
+  p.repair = timed(t, "repair", [&] { return repair_for_analysis(input); });
+  const Mesh& mesh = p.repair.mesh;
   timed(t, "vertex_order", [&] {
     p.order = spatial_order(mesh);
     p.mesh = reorder(mesh, p.order);
   });
+  p.repair.mesh = Mesh{};  // p.mesh holds it, renumbered
   std::vector<std::uint8_t> boundary_edge;
   timed(t, "adjacency", [&] {
     p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
@@ -469,45 +502,15 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
     r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, r.roughness, r.lines);
     restore_input_order(r, p.order);
+    map_to_input(r, p.repair);
   });
   return r;
 }
 
-void map_to_input(SegmentResult& r, const RepairedMesh& repaired) {
-  r.welded_vertices = repaired.welded_vertices;
-  r.flipped_triangles = repaired.flipped_triangles;
-  if (repaired.welded_vertices == 0) return;  // then analysis vertex v is input vertex v
-  const std::vector<std::uint32_t>& analysis = repaired.analysis_vertex;
-  const auto per_input_vertex = [&](auto& values) {
-    std::remove_reference_t<decltype(values)> mapped(analysis.size());
-    for (std::size_t v = 0; v < analysis.size(); ++v) mapped[v] = values[analysis[v]];
-    values = std::move(mapped);
-  };
-  per_input_vertex(r.labels.face_of_vertex);
-  per_input_vertex(r.roughness);
-  if (!r.fit_residual.empty()) per_input_vertex(r.fit_residual);
-  per_input_vertex(r.rough);
-  per_input_vertex(r.edge);
-  std::vector<std::uint32_t> first_input(analysis.size() - repaired.welded_vertices);
-  for (std::size_t v = analysis.size(); v-- > 0;) first_input[analysis[v]] = static_cast<std::uint32_t>(v);
-  for (EdgeLine& line : r.lines)
-    for (std::uint32_t& v : line.vertices) v = first_input[v];
-  for (FaceDescriptor& face : r.faces) face.vertex_count = 0;
-  for (const std::int32_t f : r.labels.face_of_vertex)
-    if (f >= 0) ++r.faces[f].vertex_count;
-}
-
 SegmentResult segment(const Mesh& mesh, const SegmentParams& params) {
-  validate(params);
-  const auto start = std::chrono::steady_clock::now();
-  RepairedMesh repaired = repair_for_analysis(mesh);
-  const double repair_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const PreparedScan prepared = prepare(repaired.mesh, params);
-  repaired.mesh = Mesh{};  // prepared holds its own copy
+  const PreparedScan prepared = prepare(mesh, params);
   SegmentResult result = segment(prepared, params);
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
-  result.timings.insert(result.timings.begin(), {"repair", repair_seconds});
-  map_to_input(result, repaired);
   return result;
 }
 

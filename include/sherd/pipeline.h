@@ -128,8 +128,11 @@ struct PreparedScan {
     double analysis_edge = 0;             ///< h: mean edge length of the analysis mesh, mesh units
     PreparedMesh analysis;
   };
+  /// Input vertex → analysis vertex and the repair counts
+  /// (input_repair.h); its mesh is released once prepared.
+  RepairedMesh repair;
   VertexOrder order;
-  Mesh mesh;                              ///< renumbered into `order`
+  Mesh mesh;                              ///< the repaired mesh, renumbered into `order`
   Csr neighbours;
   Csr triangles_of_vertex;
   double mean_edge = 0;                   ///< ℓ of the scan
@@ -188,29 +191,21 @@ inline constexpr std::size_t min_piece_vertices = 100;
 /// \throw InvalidParams when a parameter is out of range.
 [[nodiscard]] FaceAnalysis analyse_faces(const PreparedMesh& prepared, const SegmentParams& params = {});
 
-/// Splits `mesh` into pieces and prepares each (stages 0b–3 and 6).
+/// Repairs `mesh` for the analysis (welds, orients), splits it into pieces
+/// and prepares each (stages 0–3 and 6).
 /// \throw InvalidParams when a parameter is out of range.
 [[nodiscard]] PreparedScan prepare(const Mesh& mesh, const SegmentParams& params = {});
 
 /// Whether `prepared` was made with the prepare-time parameters of `params`.
 [[nodiscard]] bool prepared_with(const PreparedScan& prepared, const SegmentParams& params);
 
-/// Stages 4–8 on a prepared scan.
+/// Stages 4–8 on a prepared scan; the result is on the vertices of the
+/// mesh it was prepared from.
 /// \throw InvalidParams when the prepare-time parameters differ from those
 /// `prepared` was made with, or a parameter is out of range.
 [[nodiscard]] SegmentResult segment(const PreparedScan& prepared, const SegmentParams& params = {});
 
-/// Maps a result computed on `repaired.mesh` back to the input mesh it was
-/// repaired from: every input vertex gets the labels, roughness and edge
-/// flag of its analysis vertex, a line runs over the first input vertex of
-/// each of its analysis vertices, face vertex counts count input vertices,
-/// and the repair counts are recorded. Triangles and face ids are unchanged
-/// (analysis vertices are numbered in input order). Reads only
-/// `analysis_vertex` and the counts: repaired.mesh may be released before.
-void map_to_input(SegmentResult& result, const RepairedMesh& repaired);
-
-/// repair_for_analysis + prepare + segment + map_to_input: the result is on
-/// the vertices of `mesh`.
+/// prepare + segment: the result is on the vertices of `mesh`.
 [[nodiscard]] SegmentResult segment(const Mesh& mesh, const SegmentParams& params = {});
 
 /// Checks every parameter's range.
