@@ -50,6 +50,24 @@ TEST(RenderCli, BatchWritesSheetsPagesThumbnailsAndAnIndexWithFailuresFirst) {
   fs::remove_all(dir);
 }
 
+TEST(RenderCli, IndexLinksIntoMirroredSubfolders) {
+  const fs::path dir = fs::temp_directory_path() / "sherd_render_cli_subfolders";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "in" / "trench A");
+  write_ply(dir / "in" / "trench A" / "box.ply", test::box_with_rough_top(4, 3, 2, 0.1, 1.5).mesh(), {});
+  write_ply(dir / "in" / "top.ply", test::box(4, 3, 2, 0.1).mesh(), {});
+  const std::string command = std::string(SHERD_CLI) + " segment -q " + (dir / "in").string() + " -o " +
+                              (dir / "out").string() + " --render --render-size 400 > " + (dir / "log").string() +
+                              " 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "trench A" / "box.png"));
+  const std::string index = read(dir / "out" / "index.html");
+  // A folder separator stays a separator; the space is encoded.
+  EXPECT_NE(index.find("href=\"trench%20A/box.png\""), std::string::npos);
+  EXPECT_NE(index.find("src=\"trench%20A/box.thumb.png\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(RenderCli, OneFileWritesNoIndex) {
   const fs::path dir = fs::temp_directory_path() / "sherd_render_cli_one";
   fs::remove_all(dir);

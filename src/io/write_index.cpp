@@ -13,11 +13,12 @@
 namespace sherd {
 namespace {
 
-/// A relative URL for a file name in the same folder.
+/// A relative URL for a file below the index's folder: every byte but the
+/// unreserved ones and the folder separator percent-encoded.
 std::string href(const std::string& name) {
   std::string out;
   for (unsigned char c : name) {
-    if (std::isalnum(c) || std::string_view("-._~").find(static_cast<char>(c)) != std::string_view::npos) out += static_cast<char>(c);
+    if (std::isalnum(c) || std::string_view("-._~/").find(static_cast<char>(c)) != std::string_view::npos) out += static_cast<char>(c);
     else out += fmt::format("%{:02X}", c);
   }
   return out;
