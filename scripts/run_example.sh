@@ -5,7 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Configured as scripts/run_tests.sh configures it, so that running both
+# builds every object once.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_WERROR=ON -DSHERD_VIEWER=ON -DSHERD_BUILD_PYTHON=ON >/dev/null
 cmake --build build --target sherd_cli sherd_synth_cli
 rm -rf out/example
 ./build/sherd synth -o out/example/fragments --objects brick --levels abraded+noisy --count 1 --seed 1
