@@ -9,7 +9,7 @@
 #   bash bench/run_resolution.sh [BUILD_DIR] [SETS_DIR] [SIZES...]
 # SETS_DIR keeps the generated sets between runs (generating the 1M set
 # takes about 12 minutes here). Extra flags for `sherd segment` in
-# SHERD_FLAGS, e.g. SHERD_FLAGS="--scan-seams 1".
+# SHERD_FLAGS, e.g. SHERD_FLAGS="--analysis-vertices 20000".
 set -euo pipefail
 build=${1:-build}
 sets=${2:-out/resolution}

@@ -3,7 +3,6 @@
 #include "sherd/edge_points.h"
 #include "sherd/errors.h"
 #include "sherd/normals.h"
-#include "sherd/scan_seams.h"
 #include "sherd/seed_order.h"
 
 #include <fmt/format.h>
@@ -195,7 +194,6 @@ StageCounts& StageCounts::operator+=(const StageCounts& o) {
   cylinder_merges += o.cylinder_merges;
   splinter_merges += o.splinter_merges;
   seam_vertices_moved += o.seam_vertices_moved;
-  scan_seam_vertices_moved += o.scan_seam_vertices_moved;
   return *this;
 }
 
@@ -428,23 +426,6 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
         r.roughness[v] = a.roughness[from];
         r.rough[v] = a.rough[from];
         if (!a.fit_residual.empty()) r.fit_residual[v] = a.fit_residual[from];
-      }
-      if (!piece.cluster.empty() && params.scan_seams) {
-        // Scan positions smoothed over their 1-rings (two Jacobi steps), so
-        // that scanner noise does not decide which face a vertex lies nearest.
-        std::vector<Vec3> smooth = p.mesh.positions, next(smooth.size());
-        for (int step = 0; step < 2; ++step) {
-          for (std::uint32_t v : piece.vertices) {
-            Vec3 sum = smooth[v];
-            for (std::uint32_t u : p.neighbours[v]) sum += smooth[u];
-            next[v] = sum / static_cast<float>(p.neighbours.degree(v) + 1);
-          }
-          for (std::uint32_t v : piece.vertices) smooth[v] = next[v];
-        }
-        std::vector<Vec3> positions(piece.vertices.size());
-        for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = smooth[piece.vertices[i]];
-        r.counts.scan_seam_vertices_moved +=
-            place_seams_on_scan(positions, piece.cluster, piece.analysis, a.labels.face_of_vertex, face);
       }
       for (std::size_t i = 0; i < piece.vertices.size(); ++i)
         if (face[i] >= 0) r.labels.face_of_vertex[piece.vertices[i]] = face[i] + r.labels.count;

@@ -57,12 +57,6 @@ struct SegmentParams {
   RoughPatchParams patches;
   MergingParams merging;
   SeamRefinementParams seams;
-  /// Seams of a resampled fragment placed on the scan (scan_seams.h);
-  /// off, they follow the borders of the resampling's regions. Off by
-  /// default: on abraded+noisy sets it raises outline recall (1M: 0.80 →
-  /// 0.89) but costs fracture balanced accuracy and ARI (0.960 → 0.954,
-  /// 0.928 → 0.916; bench/README.md).
-  bool scan_seams = false;
 };
 
 /// Wall-clock seconds per stage, in the order they ran.
@@ -97,7 +91,6 @@ struct StageCounts {
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
   std::size_t seam_vertices_moved = 0;     ///< by seam refinement
-  std::size_t scan_seam_vertices_moved = 0;  ///< scan vertices moved by seam placement on the scan
   StageCounts& operator+=(const StageCounts& other);
 };
 

@@ -150,8 +150,7 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"enclosed_merges", r.counts.enclosed_merges},
                        {"cylinder_merges", r.counts.cylinder_merges},
                        {"splinter_merges", r.counts.splinter_merges},
-                       {"seam_vertices_moved", r.counts.seam_vertices_moved},
-                       {"scan_seam_vertices_moved", r.counts.scan_seam_vertices_moved}};
+                       {"seam_vertices_moved", r.counts.seam_vertices_moved}};
   json faces = json::array();
   for (const auto& f : r.faces)
     faces.push_back({{"id", f.id},

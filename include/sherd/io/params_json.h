@@ -48,8 +48,6 @@ void for_each_param(Params& p, Visit&& visit) {
         "smallest rough patch split off an original face, as a share of the vertices (0: off)");
   visit("seam_refinement_rings", p.seams.rings,
         "rings each side of an original-fracture seam that may move to the side they continue (-1: off)");
-  visit("scan_seams", p.scan_seams,
-        "on a resampled fragment, place seams on the scan by the nearest local face plane (0: region borders)");
   visit("merge_similar", p.merging.similar_normals, "merging rule a (similar normals) on/off");
   visit("merge_enclosed", p.merging.enclosed_fracture, "merging rule b (enclosed fracture face) on/off");
   visit("cylinder_rule", p.merging.cylinder_rule, "merging rule c (cylinder rule) on/off");
