@@ -11,21 +11,24 @@
 // mesh are carried back to every input vertex.
 //
 // The resampling clusters vertices by a grid of cells of edge c (fitted so
-// that about the wanted number of clusters come out), split by connectivity:
-// a cluster is the vertices of one cell joined by mesh edges inside that
-// cell, so the two sides of a thin wall that share a cell stay apart. Each
-// cluster is represented by its member nearest to the cluster's mean — a
-// vertex of the input, so the resampled surface keeps the input's relief and
-// noise as a coarser scan of the same surface would — and every input
-// triangle whose corners lie in three clusters becomes a triangle between
-// them. The clusters are contiguous patches of the input, so carrying a
-// label back is a lookup.
+// that about the wanted number of seeds come out), split by connectivity:
+// a cell cluster is the vertices of one cell joined by mesh edges inside
+// that cell, so the two sides of a thin wall that share a cell stay apart.
+// Each cell cluster of at least a quarter of the typical size gives one
+// seed, its member nearest to the cluster's mean — a vertex of the input,
+// so the resampled surface keeps the input's relief and noise as a coarser
+// scan of the same surface would. Every vertex then joins its nearest seed
+// (rings first, then the spatially nearest among its neighbours' seeds),
+// and every input triangle whose corners lie in three regions becomes a
+// triangle between their seeds. The regions are contiguous patches of the
+// input, so carrying a label back is a lookup.
 //
 // Our own code rather than a library simplifier: meshoptimizer's and CGAL's
 // edge-collapse simplifiers are adaptive by design (few large triangles on
 // flat parts, many on rough ones), while the stages after this one read
 // rings and assume a roughly uniform sampling. Clustering is uniform and
-// linear in the mesh (three breadth-first passes over the edges).
+// linear in the mesh (two cell-cluster passes, one breadth-first pass and
+// three passes to the nearest seed, each over the edges once).
 #pragma once
 
 #include "sherd/mesh.h"
