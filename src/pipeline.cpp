@@ -120,10 +120,10 @@ std::size_t tiny_faces(const FaceLabels& labels) {
       std::count_if(size.begin(), size.end(), [&](std::size_t s) { return 100 * s < used; }));
 }
 
-/// Maps a result computed on the repaired mesh back to the input mesh it
-/// was repaired from: every input vertex gets the labels, roughness and
-/// edge flag of its analysis vertex, a line runs over the first input
-/// vertex of each of its analysis vertices, face vertex counts count input
+/// Maps a result computed on the repaired mesh back to the mesh it was
+/// repaired from: every vertex gets the labels, roughness and edge flag of
+/// its analysis vertex, a line runs over the first vertex of each of its
+/// analysis vertices, face vertex counts count input
 /// vertices, and the repair counts are recorded. Triangles and face ids are
 /// unchanged (analysis vertices are numbered in input order).
 void map_to_input(SegmentResult& r, const RepairedMesh& repaired) {
@@ -316,13 +316,22 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
   PreparedScan p;
   p.resampling = params.resampling;
   auto& t = p.timings;
-  p.repair = timed(t, "repair", [&] { return repair_for_analysis(input); });
-  const Mesh& mesh = p.repair.mesh;
+  // Renumbered first, so that the repair, like every stage after it, walks
+  // the mesh in Morton order (in a shuffled 1M-vertex file's own order it
+  // took half the run, nearly every access a cache miss). Welding keeps
+  // each position's first vertex, so the repaired mesh stays in that order.
   timed(t, "vertex_order", [&] {
-    p.order = spatial_order(mesh);
-    p.mesh = reorder(mesh, p.order);
+    p.order = spatial_order(input);
+    p.mesh = reorder(input, p.order);
   });
-  p.repair.mesh = Mesh{};  // p.mesh holds it, renumbered
+  timed(t, "repair", [&] {
+    // repair_for_analysis in its two steps, the unwelded copy released
+    // before orienting (which needs about 60 bytes per triangle of its own).
+    p.repair = weld_coincident_vertices(p.mesh);
+    p.mesh = std::move(p.repair.mesh);
+    p.repair.mesh = Mesh{};
+    p.repair.flipped_triangles = orient_consistently(p.mesh);
+  });
   std::vector<std::uint8_t> boundary_edge;
   timed(t, "adjacency", [&] {
     p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
@@ -482,8 +491,8 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
     r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
     r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, r.roughness, r.lines);
-    restore_input_order(r, p.order);
     map_to_input(r, p.repair);
+    restore_input_order(r, p.order);
   });
   return r;
 }

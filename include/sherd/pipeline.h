@@ -121,11 +121,12 @@ struct PreparedScan {
     double analysis_edge = 0;             ///< h: mean edge length of the analysis mesh, mesh units
     PreparedMesh analysis;
   };
-  /// Input vertex → analysis vertex and the repair counts
-  /// (input_repair.h); its mesh is released once prepared.
+  /// Internal vertex → analysis vertex and the repair counts
+  /// (input_repair.h), the repair run on the input renumbered into `order`;
+  /// its mesh is moved into `mesh`.
   RepairedMesh repair;
   VertexOrder order;
-  Mesh mesh;                              ///< the repaired mesh, renumbered into `order`
+  Mesh mesh;                              ///< the input in `order`, repaired
   Csr neighbours;
   Csr triangles_of_vertex;
   double mean_edge = 0;                   ///< ℓ of the scan
