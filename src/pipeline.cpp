@@ -346,7 +346,7 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
   std::stable_sort(members.begin(), members.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   for (auto& vertices : members) {
     if (piece_count > 1 && vertices.size() < min_piece_vertices) {
-      ++p.small_pieces;
+      p.small_pieces.push_back(std::move(vertices));
       continue;
     }
     PreparedScan::Piece piece;
@@ -468,24 +468,15 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     r.pieces.push_back(std::move(report));
   }
   // Pieces too small to analyse: one original face each.
-  r.small_pieces = p.small_pieces;
-  if (p.small_pieces > 0) {
-    std::vector<std::int32_t> piece_of_vertex;
-    connected_pieces(p.neighbours, piece_of_vertex);
-    std::vector<std::int32_t> face_of_piece;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (piece_of_vertex[v] < 0 || r.labels.face_of_vertex[v] >= 0) continue;
-      const auto piece = static_cast<std::size_t>(piece_of_vertex[v]);
-      if (face_of_piece.size() <= piece) face_of_piece.resize(piece + 1, -1);
-      if (face_of_piece[piece] < 0) {
-        face_of_piece[piece] = r.labels.count++;
-        r.fracture.push_back(0);
-      }
-      r.labels.face_of_vertex[v] = face_of_piece[piece];
-    }
-    r.warnings.push_back(fmt::format("{} loose piece{} of under {} vertices left unsegmented (one face each)",
-                                     p.small_pieces, p.small_pieces == 1 ? "" : "s", min_piece_vertices));
+  r.small_pieces = p.small_pieces.size();
+  for (const auto& vertices : p.small_pieces) {
+    for (std::uint32_t v : vertices) r.labels.face_of_vertex[v] = r.labels.count;
+    ++r.labels.count;
+    r.fracture.push_back(0);
   }
+  if (r.small_pieces > 0)
+    r.warnings.push_back(fmt::format("{} loose piece{} of under {} vertices left unsegmented (one face each)",
+                                     r.small_pieces, r.small_pieces == 1 ? "" : "s", min_piece_vertices));
   timed(r.timings, "edges", [&] {
     r.edge = edge_points(r.labels, p.neighbours);
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);

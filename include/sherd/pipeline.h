@@ -132,7 +132,8 @@ struct PreparedScan {
   double mean_edge = 0;                   ///< ℓ of the scan
   ResamplingParams resampling;            ///< what the pieces were made with
   std::vector<Piece> pieces;              ///< largest first
-  std::size_t small_pieces = 0;           ///< pieces too small to analyse: one face each
+  /// Vertices of each piece too small to analyse (one face each).
+  std::vector<std::vector<std::uint32_t>> small_pieces;
   StageTimings timings;
 };
 
