@@ -47,7 +47,7 @@ std::vector<Config> configurations() {
   });
   with("fixed varpi_fit = 0.001", [](SegmentParams& p) { p.fit_threshold.fixed = 0.001; });
   with("no thin-face dissolution", [](SegmentParams& p) { p.thin.min_width = 0; });
-  with("no edge-strip dissolution", [](SegmentParams& p) { p.thin.edge_strip_width = 0; });
+  with("no edge-strip dissolution", [](SegmentParams& p) { p.seams.strip_width = 0; });
   with("faces judged by e_kr (paper), not fit residual", [](SegmentParams& p) {
     p.roughness.fit_residual = false;
     p.threshold.minimum = 0.0015;  // the floor the sweep chose when e_kr judged faces (session 1)

@@ -1,5 +1,7 @@
 #include "sherd/faces.h"
 
+#include "sherd/normals.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -102,6 +104,70 @@ std::vector<std::uint8_t> split_faces(const FaceLabels& labels, const Csr& neigh
   }
   for (std::uint8_t& r : regions) r = r == 2;
   return regions;
+}
+
+std::vector<std::uint8_t> wide_faces(const FaceLabels& labels, const Csr& neighbours, int width) {
+  const auto distance = seam_distance(labels, neighbours, width);
+  std::vector<std::uint8_t> wide(labels.count, 0);
+  for (std::size_t v = 0; v < distance.size(); ++v)
+    if (labels.face_of_vertex[v] >= 0 && distance[v] >= width) wide[labels.face_of_vertex[v]] = 1;
+  return wide;
+}
+
+std::size_t dissolve_faces(FaceLabels& labels, std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                           std::span<const std::uint8_t> keeps) {
+  std::size_t dissolved = 0;
+  for (auto k : keeps) dissolved += !k;
+  if (dissolved == 0 || dissolved == static_cast<std::size_t>(labels.count)) return 0;
+
+  const std::vector<Vec3> normal = face_normals(labels, vertex_normals);
+  constexpr std::int32_t free = -2;  // a vertex of a dissolved face, not yet reassigned
+  std::vector<std::uint32_t> pending;
+  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v) {
+    std::int32_t& f = labels.face_of_vertex[v];
+    if (f >= 0 && !keeps[f]) {
+      f = free;
+      pending.push_back(v);
+    }
+  }
+  // Rounds: every free vertex touching assigned ones takes the best of their
+  // faces, judged on the state at the start of the round (order-free).
+  std::vector<std::pair<std::uint32_t, std::int32_t>> taken;
+  while (!pending.empty()) {
+    taken.clear();
+    std::vector<std::uint32_t> still;
+    for (std::uint32_t v : pending) {
+      std::int32_t best = -1;
+      float best_angle = std::numeric_limits<float>::max();
+      for (std::uint32_t u : neighbours[v]) {
+        const std::int32_t g = labels.face_of_vertex[u];
+        if (g < 0) continue;
+        const float angle = angle_degrees(vertex_normals[v], normal[g]);
+        if (angle < best_angle || (angle == best_angle && g < best)) best_angle = angle, best = g;
+      }
+      if (best >= 0) taken.emplace_back(v, best);
+      else still.push_back(v);
+    }
+    if (taken.empty()) break;  // free vertices cut off from every kept face
+    for (auto [v, g] : taken) labels.face_of_vertex[v] = g;
+    pending.swap(still);
+  }
+  // A component made only of thin faces keeps one face of its own.
+  std::int32_t next = labels.count;
+  for (std::uint32_t v : pending) {
+    if (labels.face_of_vertex[v] != free) continue;
+    std::vector<std::uint32_t> stack{v};
+    labels.face_of_vertex[v] = next;
+    while (!stack.empty()) {
+      const std::uint32_t w = stack.back();
+      stack.pop_back();
+      for (std::uint32_t u : neighbours[w])
+        if (labels.face_of_vertex[u] == free) labels.face_of_vertex[u] = next, stack.push_back(u);
+    }
+    ++next;
+  }
+  compact_labels(labels);
+  return dissolved;
 }
 
 }  // namespace sherd

@@ -173,7 +173,7 @@ void validate(const SegmentParams& p) {
                     "automatic fit threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
   require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
-  require(p.thin.edge_strip_width >= 0 && p.thin.edge_strip_width <= 255, "edge strip width must be in 0..255");
+  require(p.seams.strip_width >= 0 && p.seams.strip_width <= 255, "edge strip width must be in 0..255");
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
@@ -266,14 +266,12 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
     return split_rough_patches(grown, types, interior, judged_roughness, judged.value, p.neighbours,
                                params.face_types.seam_rings, params.patches);
   });
-  counts.edge_strips_dissolved =
-      timed(t, "edge_strips", [&] { return dissolve_edge_strips(grown, types, p.normals, p.neighbours, params.thin); });
+  const SeamCounts seams = timed(t, "seams", [&] { return place_seams(grown, types, p.normals, p.neighbours, params.seams); });
+  counts.edge_strips_dissolved = seams.strips_dissolved;
+  counts.seam_vertices_moved = seams.vertices_moved;
   counts.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
     return merge_faces(grown, types, p.normals, p.neighbours, rough, params.merging);
-  });
-  counts.seam_vertices_moved = timed(t, "seams", [&] {
-    return refine_seams(merged.labels, merged.fracture, p.normals, p.neighbours, params.seams);
   });
   counts.similar_merges = merged.similar_merges;
   counts.enclosed_merges = merged.enclosed_merges;

@@ -1,4 +1,4 @@
-// Stages 5b and 6b, thin faces and edge strips: strips of a grid
+// Stage 5b, thin faces: strips of a grid
 // (tests/grids.h) whose ring distances from the seam are column differences.
 #include "sherd/thin_faces.h"
 
@@ -81,63 +81,6 @@ TEST(ThinFaces, MinWidthZeroDisables) {
   EXPECT_EQ(dissolve_thin_faces(c.labels, c.normals, c.g.neighbours, {.min_width = 0}), 0u);
   EXPECT_EQ(c.labels.face_of_vertex, before.face_of_vertex);
   EXPECT_EQ(c.labels.count, 3);
-}
-
-/// Columns of a 6-row grid as faces: `faces` gives each column's face id,
-/// `degrees` its normal's tilt about y.
-struct Columns {
-  test::Grid g;
-  FaceLabels labels;
-  std::vector<Vec3> normals;
-  Columns(const std::vector<int>& faces, const std::vector<float>& degrees)
-      : g(test::grid(static_cast<int>(faces.size()) - 1, 5)), labels(g.labels([&](int i, int) { return faces[i]; })) {
-    for (std::uint32_t v = 0; v < g.size(); ++v) normals.push_back(tilted(degrees[g.col(v)]));
-  }
-};
-
-TEST(EdgeStrips, RoundedEdgeSplitsBetweenItsOriginalAndFractureFaces) {
-  // O = columns 0..9 (original, +z), S = 10..14 (the rounding, turning
-  // 10°..50°), F = 15..24 (fracture, 60°). S reaches 2 rings (column 12):
-  // a thin face at width 2 it is not, an edge strip at width 3 it is. Its
-  // vertices go ring by ring from O and F to the closer normal: columns
-  // 10–12 (25° is 25° from O, 35° from F) to O, 13–14 to F.
-  std::vector<int> faces(25, 0);
-  std::vector<float> degrees(25, 0);
-  const float rounding[] = {10, 20, 25, 40, 50};
-  for (int i = 10; i < 25; ++i) faces[i] = i < 15 ? 1 : 2, degrees[i] = i < 15 ? rounding[i - 10] : 60;
-  Columns c(faces, degrees);
-  std::vector<std::uint8_t> fracture{0, 1, 1};
-  EXPECT_EQ(dissolve_thin_faces(c.labels, c.normals, c.g.neighbours), 0u);
-  EXPECT_EQ(dissolve_edge_strips(c.labels, fracture, c.normals, c.g.neighbours), 1u);
-  ASSERT_EQ(c.labels.count, 2);
-  EXPECT_EQ(fracture, (std::vector<std::uint8_t>{0, 1}));
-  for (std::uint32_t v = 0; v < c.g.size(); ++v)
-    EXPECT_EQ(c.labels.face_of_vertex[v], c.g.col(v) <= 12 ? 0 : 1) << "column " << c.g.col(v);
-}
-
-TEST(EdgeStrips, BreakAcrossAThinWallStays) {
-  // A fracture strip between two wide original faces (a pot wall's break
-  // seen edge-on) is no rounded edge: it stays, with its type.
-  std::vector<int> faces(25, 0);
-  for (int i = 10; i < 25; ++i) faces[i] = i < 15 ? 1 : 2;
-  Columns c(faces, std::vector<float>(25, 0));
-  std::vector<std::uint8_t> fracture{0, 1, 0};
-  const FaceLabels before = c.labels;
-  EXPECT_EQ(dissolve_edge_strips(c.labels, fracture, c.normals, c.g.neighbours), 0u);
-  EXPECT_EQ(c.labels.face_of_vertex, before.face_of_vertex);
-  EXPECT_EQ(fracture, (std::vector<std::uint8_t>{0, 1, 0}));
-}
-
-TEST(EdgeStrips, StripWhoseFractureSideIsNarrowStays) {
-  // O (0..9) | S (10..14) | N (15..17, fracture, 1 ring) | F (18..27): S
-  // touches no wide fracture face and N no wide original one — the break
-  // of a thin wall cut lengthwise — so both stay.
-  std::vector<int> faces(28, 0);
-  for (int i = 10; i < 28; ++i) faces[i] = i < 15 ? 1 : i < 18 ? 2 : 3;
-  Columns c(faces, std::vector<float>(28, 0));
-  std::vector<std::uint8_t> fracture{0, 1, 1, 1};
-  EXPECT_EQ(dissolve_edge_strips(c.labels, fracture, c.normals, c.g.neighbours), 0u);
-  EXPECT_EQ(c.labels.count, 4);
 }
 
 }  // namespace

@@ -41,4 +41,17 @@ void compact_labels(FaceLabels& labels, std::vector<std::uint8_t>& per_face);
 [[nodiscard]] std::vector<std::uint8_t> split_faces(const FaceLabels& labels, const Csr& neighbours,
                                                     std::span<const std::uint8_t> only = {});
 
+/// Per face: whether one of its vertices is `width` rings or more from
+/// another face.
+[[nodiscard]] std::vector<std::uint8_t> wide_faces(const FaceLabels& labels, const Csr& neighbours, int width);
+
+/// Dissolves every face not marked in `keeps`: its vertices go, ring by ring
+/// from the kept faces around them, to the adjacent face whose mean normal
+/// is closest to the vertex's own, which puts the new seam where the normal
+/// has turned half-way. A component made only of dissolved faces keeps one
+/// face of its own. Ids are compacted after. Returns how many faces were
+/// dissolved, or 0 without change when none or all would go.
+std::size_t dissolve_faces(FaceLabels& labels, std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                           std::span<const std::uint8_t> keeps);
+
 }  // namespace sherd

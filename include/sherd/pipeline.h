@@ -26,7 +26,7 @@
 #include "sherd/rough_threshold.h"
 #include "sherd/rough_patches.h"
 #include "sherd/roughness.h"
-#include "sherd/seam_refinement.h"
+#include "sherd/seams.h"
 #include "sherd/smoothing.h"
 #include "sherd/thin_faces.h"
 #include "sherd/vertex_order.h"
@@ -56,7 +56,7 @@ struct SegmentParams {
   FaceTypeParams face_types;
   RoughPatchParams patches;
   MergingParams merging;
-  SeamRefinementParams seams;
+  SeamParams seams;
 };
 
 /// Wall-clock seconds per stage, in the order they ran.
@@ -90,7 +90,7 @@ struct StageCounts {
   std::size_t edge_strips_dissolved = 0;
   std::int32_t faces_before_merging = 0;
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
-  std::size_t seam_vertices_moved = 0;     ///< by seam refinement
+  std::size_t seam_vertices_moved = 0;     ///< by seam placement, step 2
   StageCounts& operator+=(const StageCounts& other);
 };
 

@@ -24,7 +24,7 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("beta", p.growing.beta, "region growing: proximity threshold, degrees");
   visit("noise_face_size", p.noise.min_vertices, "K: faces with fewer vertices merge into a neighbour (paper: 10)");
   visit("thin_face_width", p.thin.min_width, "faces narrower than this many rings dissolve (0: off)");
-  visit("edge_strip_width", p.thin.edge_strip_width,
+  visit("edge_strip_width", p.seams.strip_width,
         "strips narrower than this between an original and a fracture face dissolve into them (0: off)");
   visit("ball_radius", p.roughness.ball_radius, "r: roughness ball radius, in mean edge lengths");
   visit("connected_ball", p.roughness.connected_ball, "roughness ball connected through the mesh (0: Euclidean)");

@@ -1,4 +1,4 @@
-#include "sherd/seam_refinement.h"
+#include "sherd/seams.h"
 
 #include "sherd/normals.h"
 
@@ -7,10 +7,50 @@
 
 namespace sherd {
 
-std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture,
-                         std::span<const Vec3> vertex_normals, const Csr& neighbours,
-                         const SeamRefinementParams& params) {
-  if (params.rings < 0 || labels.count < 2) return 0;
+namespace {
+
+/// Step 1: dissolves the edge strips; returns how many.
+std::size_t dissolve_edge_strips(FaceLabels& labels, std::vector<std::uint8_t>& fracture,
+                                 std::span<const Vec3> vertex_normals, const Csr& neighbours, int strip_width) {
+  if (strip_width <= 0 || labels.count == 0) return 0;
+  // The share each side must have of a strip's seam; 0.2–0.4 score alike
+  // on the benchmark, 0 also dissolves strips that only touch a corner.
+  constexpr double side_share = 0.4;
+  const std::vector<std::uint8_t> wide = wide_faces(labels, neighbours, strip_width);
+  // Per narrow face: its vertices that touch a wide original face, and a
+  // wide fracture face.
+  std::vector<std::uint32_t> to_original(labels.count, 0), to_fracture(labels.count, 0);
+  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v) {
+    const std::int32_t f = labels.face_of_vertex[v];
+    if (f < 0 || wide[f]) continue;
+    bool original = false, broken = false;
+    for (std::uint32_t u : neighbours[v])
+      if (const std::int32_t g = labels.face_of_vertex[u]; g >= 0 && g != f && wide[g])
+        (fracture[g] ? broken : original) = true;
+    to_original[f] += original, to_fracture[f] += broken;
+  }
+  std::vector<std::uint8_t> keeps = wide;
+  for (std::int32_t f = 0; f < labels.count; ++f) {
+    const double touching = to_original[f] + to_fracture[f];
+    keeps[f] = keeps[f] || touching == 0 || to_original[f] < side_share * touching ||
+               to_fracture[f] < side_share * touching;
+  }
+  const FaceLabels before = labels;
+  const std::size_t dissolved = dissolve_faces(labels, vertex_normals, neighbours, keeps);
+  if (dissolved == 0) return 0;
+  // Every face left is a kept one, renumbered: carry its type over.
+  std::vector<std::uint8_t> kept_type(labels.count, 0);
+  for (std::size_t v = 0; v < before.face_of_vertex.size(); ++v)
+    if (const std::int32_t old = before.face_of_vertex[v]; old >= 0 && keeps[old])
+      kept_type[labels.face_of_vertex[v]] = fracture[old];
+  fracture = std::move(kept_type);
+  return dissolved;
+}
+
+/// Step 2: moves the seam rings; returns how many vertices changed face.
+std::size_t move_seam_rings(FaceLabels& labels, std::vector<std::uint8_t>& fracture,
+                            std::span<const Vec3> vertex_normals, const Csr& neighbours, int rings) {
+  if (rings < 0 || labels.count < 2) return 0;
   constexpr std::uint8_t nearest_band = 2, farthest_band = 4, unreached = 255;
   const std::size_t n = labels.face_of_vertex.size();
   std::vector<std::int32_t>& face = labels.face_of_vertex;
@@ -55,7 +95,7 @@ std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture
   // Ring by ring: a vertex goes across when the far band fits its normal
   // better, and only next to a vertex already on that side.
   std::vector<std::pair<std::uint32_t, std::int32_t>> moves, ring_moves;
-  for (int d = 0; d <= params.rings && d < static_cast<int>(ring_members.size()); ++d) {
+  for (int d = 0; d <= rings && d < static_cast<int>(ring_members.size()); ++d) {
     ring_moves.clear();
     for (std::uint32_t v : ring_members[d]) {
       const std::int32_t f = face[v], g = across[v];
@@ -102,6 +142,16 @@ std::size_t refine_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture
   // Faces emptied by the moves go; types follow the renumbering.
   compact_labels(labels, fracture);
   return moves.size();
+}
+
+}  // namespace
+
+SeamCounts place_seams(FaceLabels& labels, std::vector<std::uint8_t>& fracture,
+                       std::span<const Vec3> vertex_normals, const Csr& neighbours, const SeamParams& params) {
+  SeamCounts counts;
+  counts.strips_dissolved = dissolve_edge_strips(labels, fracture, vertex_normals, neighbours, params.strip_width);
+  counts.vertices_moved = move_seam_rings(labels, fracture, vertex_normals, neighbours, params.rings);
+  return counts;
 }
 
 }  // namespace sherd
