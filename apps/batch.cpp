@@ -1,7 +1,7 @@
 #include "batch.h"
 
 #include "sherd/io/read_mesh.h"
-#include "sherd/io/write_result.h"
+#include "sherd/report/write_result.h"
 
 #include <fmt/format.h>
 

@@ -5,10 +5,10 @@
 // `sherd segment --params` reads.
 #include "commands.h"
 
-#include "sherd/calibrate.h"
 #include "sherd/errors.h"
-#include "sherd/io/params_json.h"
+#include "sherd/eval/calibrate.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/params_json.h"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>

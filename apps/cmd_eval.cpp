@@ -2,11 +2,11 @@
 // against a labelled fragment (issue 3), or every fragment of a folder
 // against a folder of predictions, with means overall and per difficulty
 // level, so that the benchmark and parameter choices rest on numbers. The
-// scores are defined in sherd/eval.h; this file pairs, reads and reports.
+// scores are defined in sherd/eval/eval.h; this file pairs, reads and reports.
 #include "commands.h"
 
 #include "sherd/errors.h"
-#include "sherd/eval.h"
+#include "sherd/eval/eval.h"
 #include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
 

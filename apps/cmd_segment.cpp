@@ -9,12 +9,12 @@
 #include "commands.h"
 
 #include "sherd/errors.h"
-#include "sherd/io/params_json.h"
 #include "sherd/io/read_mesh.h"
-#include "sherd/io/write_html.h"
-#include "sherd/io/write_pictures.h"
-#include "sherd/io/write_result.h"
 #include "sherd/pipeline.h"
+#include "sherd/report/params_json.h"
+#include "sherd/report/write_html.h"
+#include "sherd/report/write_pictures.h"
+#include "sherd/report/write_result.h"
 
 #include <fmt/core.h>
 #include <tbb/parallel_for.h>

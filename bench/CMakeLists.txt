@@ -6,7 +6,7 @@ set_target_properties(sherd_bench_fragment PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 
 # Quality benchmark on labelled synthetic fragments (see bench/README.md).
 add_executable(sherd_bench_quality quality.cpp)
-target_link_libraries(sherd_bench_quality PRIVATE sherd::sherd sherd_eval fmt::fmt sherd_warnings)
+target_link_libraries(sherd_bench_quality PRIVATE sherd::sherd sherd::eval fmt::fmt sherd_warnings)
 set_target_properties(sherd_bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Real scans made finer with noise of fixed size, for the resolution sweep.

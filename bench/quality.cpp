@@ -6,7 +6,7 @@
 //   sherd_bench_quality SET            # table of bench/README.md
 //   sherd_bench_quality SET --sweep    # objective per value of each parameter
 //   sherd_bench_quality SET --sweep beta=8,12,16   # one axis
-#include "sherd/calibrate.h"
+#include "sherd/eval/calibrate.h"
 
 #include <fmt/core.h>
 

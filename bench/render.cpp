@@ -4,10 +4,10 @@
 // segmenting are not counted.
 //   sherd_bench_render MESH [RUNS]
 #include "sherd/io/read_mesh.h"
-#include "sherd/io/render_png.h"
-#include "sherd/io/write_html.h"
-#include "sherd/io/write_pictures.h"
 #include "sherd/pipeline.h"
+#include "sherd/report/render_png.h"
+#include "sherd/report/write_html.h"
+#include "sherd/report/write_pictures.h"
 
 #include <fmt/core.h>
 

@@ -1,6 +1,6 @@
 # The 3D viewer of `sherd segment --html` (web/): three.js and web/src
 # bundled by esbuild at build time into one script, which is embedded with
-# the page template into sherd_core, so that `sherd` writes self-contained
+# the page template into sherd_report, so that `sherd` writes self-contained
 # pages with nothing to find at run time. The npm packages come from
 # web/package-lock.json (`npm ci`, run by scripts/setup.sh); no copy of
 # three.js is committed.
@@ -41,4 +41,4 @@ else()
             "const std::string_view script, page;\n}\n")
   file(CONFIGURE OUTPUT ${SHERD_VIEWER_EMBEDDED} CONTENT "${_stub}")
 endif()
-target_sources(sherd_core PRIVATE ${SHERD_VIEWER_EMBEDDED})
+target_sources(sherd_report PRIVATE ${SHERD_VIEWER_EMBEDDED})

@@ -9,13 +9,10 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-# The module links the static libraries, which must then be position-independent.
-set_target_properties(sherd_eval sherd_synth PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
 set(SHERD_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(sherd_python MODULE sherd_python.cpp)
 set_target_properties(sherd_python PROPERTIES OUTPUT_NAME _sherd LIBRARY_OUTPUT_DIRECTORY ${SHERD_PYTHON_DIR}/sherd)
-target_link_libraries(sherd_python PRIVATE sherd::sherd sherd_eval sherd_synth TBB::tbb fmt::fmt
+target_link_libraries(sherd_python PRIVATE sherd::sherd sherd::eval sherd::synth TBB::tbb fmt::fmt
                       nlohmann_json::nlohmann_json sherd_warnings)
 # The pure-Python part of the package, copied next to the extension.
 file(GLOB SHERD_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sherd/*.py)

@@ -6,11 +6,11 @@
 // copied once, into the Mesh; result arrays are views of the result's own
 // vectors, kept alive by the result object.
 #include "sherd/errors.h"
-#include "sherd/eval.h"
-#include "sherd/io/params_json.h"
+#include "sherd/eval/eval.h"
 #include "sherd/io/read_mesh.h"
-#include "sherd/io/write_result.h"
 #include "sherd/pipeline.h"
+#include "sherd/report/params_json.h"
+#include "sherd/report/write_result.h"
 #include "sherd/synth.h"
 #include "sherd/version.h"
 

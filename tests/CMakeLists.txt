@@ -2,24 +2,30 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per stage or module; meshes are generated in the tests.
+# Each links the layer it tests: the readers' tests link sherd::io alone,
+# so that io calling up into the pipeline or the report fails to link.
 function(sherd_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE sherd::sherd GTest::gtest GTest::gtest_main TBB::tbb
+  if(name MATCHES "^read_mesh_")
+    set(library sherd::io)
+  elseif(name MATCHES "^synth_")
+    # Ground-truth tests (synthetic fragments, evaluation, calibration) also
+    # need the generator library; the core tests do not link OpenVDB.
+    set(library sherd::sherd sherd::synth)
+  elseif(name MATCHES "^(eval|calibrate|quality)_")
+    set(library sherd::sherd sherd::eval)
+  elseif(name MATCHES "^render_")
+    set(library sherd::sherd PNG::PNG)  # reads the PNG back
+  else()
+    set(library sherd::sherd)
+  endif()
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest GTest::gtest_main TBB::tbb
                         fmt::fmt nlohmann_json::nlohmann_json sherd_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SHERD_CLI="$<TARGET_FILE:sherd_cli>"
     SHERD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SHERD_REAL_DATA="${CMAKE_SOURCE_DIR}/../shared/data/real")
-  # Ground-truth tests (synthetic fragments, evaluation, calibration) also
-  # need the generator library; the core tests do not link OpenVDB.
-  if(name MATCHES "^synth_")
-    target_link_libraries(${name} PRIVATE sherd_synth)
-  elseif(name MATCHES "^(eval|calibrate|quality)_")
-    target_link_libraries(${name} PRIVATE sherd_eval)
-  elseif(name MATCHES "^render_")
-    target_link_libraries(${name} PRIVATE PNG::PNG)  # reads the PNG back
-  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,6 +34,15 @@ foreach(source ${SHERD_TESTS})
   get_filename_component(name ${source} NAME_WE)
   sherd_test(${name})
 endforeach()
+
+# The layers include only downwards (CMakeLists.txt): io only the mesh,
+# core neither io nor what sits above it, report not eval. The second test
+# shows the check failing on a tree where io includes the pipeline.
+add_test(NAME layers_include_only_downwards
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+add_test(NAME layers_check_catches_io_including_the_pipeline
+         COMMAND ${CMAKE_COMMAND} -DSELF_TEST=${CMAKE_CURRENT_BINARY_DIR}/layers_self_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 
 # The real-scan tests say why they do not run and how to point them at the
 # scans: with SHERD_REAL_DATA naming a folder without them, they fail with

@@ -3,7 +3,7 @@
 // scores ignore label names and match a contingency table counted by hand,
 // and the edge tolerance decides whether a shifted edge still matches. Then
 // `sherd eval` on files written here: pairing, levels, failures, JSON.
-#include "sherd/eval.h"
+#include "sherd/eval/eval.h"
 
 #include "sherd/errors.h"
 #include "sherd/io/write_mesh.h"

@@ -3,9 +3,9 @@
 // fracture side apart from the others, and the PNG holds that image.
 #include "sherd/descriptors.h"
 #include "sherd/edge_lines.h"
-#include "sherd/io/render_png.h"
-#include "sherd/io/write_pictures.h"
-#include "sherd/io/write_result.h"
+#include "sherd/report/render_png.h"
+#include "sherd/report/write_pictures.h"
+#include "sherd/report/write_result.h"
 #include "shapes.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
-#include "sherd/calibrate.h"
+#include "sherd/eval/calibrate.h"
 
 #include "sherd/errors.h"
-#include "sherd/io/params_json.h"
 #include "sherd/io/read_mesh.h"
+#include "sherd/report/params_json.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,9 +1,9 @@
 // Segmentation scores against ground truth (issue 3); the definitions are in
-// sherd/eval.h. Label agreement comes from one contingency table of
+// sherd/eval/eval.h. Label agreement comes from one contingency table of
 // (gt_facet, segment) pairs, built by sorting packed pairs, so the partition
 // scores are O(n log n) and never look at vertex pairs. Edge matching asks
 // kd-trees (nanoflann) for the nearest point of the other set.
-#include "sherd/eval.h"
+#include "sherd/eval/eval.h"
 
 #include "sherd/errors.h"
 

@@ -1,5 +1,5 @@
 // The 3D viewer of a sherd result page (NAME.html, written by
-// src/io/write_html.cpp). Everything it shows is in the page: the report as
+// src/report/write_html.cpp). Everything it shows is in the page: the report as
 // JSON in #sherd-meta, the mesh as base64 of one zlib stream in #sherd-data
 // (layout in decode() below and in write_html.cpp), decompressed here with
 // the browser's DecompressionStream. Nothing is fetched.

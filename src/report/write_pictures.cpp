@@ -1,8 +1,8 @@
-#include "sherd/io/write_pictures.h"
+#include "sherd/report/write_pictures.h"
 
 #include "picture_mesh.h"
-#include "sherd/io/write_html.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/write_html.h"
 
 #include <ostream>
 

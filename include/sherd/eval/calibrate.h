@@ -6,7 +6,7 @@
 // runs the quality benchmark's sweeps and ablations.
 #pragma once
 
-#include "sherd/eval.h"
+#include "sherd/eval/eval.h"
 #include "sherd/pipeline.h"
 
 #include <filesystem>

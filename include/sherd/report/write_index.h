@@ -4,7 +4,7 @@
 // linking to its page (NAME.html, else the sheet NAME.png).
 #pragma once
 
-#include "sherd/io/write_result.h"
+#include "sherd/report/write_result.h"
 
 #include <filesystem>
 #include <string>

@@ -1,7 +1,7 @@
 // The sheet of `sherd segment --render` (render_png.h): views chosen from
 // the principal axes, the legend and the roughness plot, composed on one
 // image. The drawing itself is raster.cpp's and text.cpp's.
-#include "sherd/io/render_png.h"
+#include "sherd/report/render_png.h"
 
 #include "picture_mesh.h"
 #include "raster.h"

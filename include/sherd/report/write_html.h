@@ -13,7 +13,7 @@
 // its descriptors.
 #pragma once
 
-#include "sherd/io/write_result.h"
+#include "sherd/report/write_result.h"
 
 #include <filesystem>
 #include <string>

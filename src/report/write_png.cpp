@@ -1,7 +1,7 @@
 // PNG encoding of the pictures, with Debian's libpng.
 #include "sherd/errors.h"
-#include "sherd/io/render_png.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/render_png.h"
 
 #include <png.h>
 

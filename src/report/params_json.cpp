@@ -1,4 +1,4 @@
-#include "sherd/io/params_json.h"
+#include "sherd/report/params_json.h"
 
 #include "sherd/errors.h"
 

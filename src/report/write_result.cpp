@@ -1,8 +1,8 @@
-#include "sherd/io/write_result.h"
+#include "sherd/report/write_result.h"
 
 #include "sherd/errors.h"
-#include "sherd/io/params_json.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/params_json.h"
 #include "sherd/version.h"
 
 #include <fmt/format.h>

@@ -1,12 +1,12 @@
 // NAME.html (write_html.h): the report and the mesh packed into the page
 // template, with the bundled viewer script, all embedded at build time.
-#include "sherd/io/write_html.h"
+#include "sherd/report/write_html.h"
 
 #include "html_escape.h"
 #include "picture_mesh.h"
 #include "sherd/errors.h"
-#include "sherd/io/render_png.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/render_png.h"
 
 #include <fmt/format.h>
 #include <zlib.h>

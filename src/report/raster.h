@@ -3,7 +3,7 @@
 // a headlight, then polylines drawn over the visible surface.
 #pragma once
 
-#include "sherd/io/render_png.h"
+#include "sherd/report/render_png.h"
 
 #include <array>
 #include <cstdint>

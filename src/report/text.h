@@ -2,7 +2,7 @@
 // fonts-dejavu-core, anti-aliased and blended onto an Image.
 #pragma once
 
-#include "sherd/io/render_png.h"
+#include "sherd/report/render_png.h"
 
 #include <array>
 #include <memory>

@@ -4,8 +4,8 @@
 // mesh for drawing.
 #pragma once
 
-#include "sherd/io/render_png.h"
-#include "sherd/io/write_index.h"
+#include "sherd/report/render_png.h"
+#include "sherd/report/write_index.h"
 
 namespace sherd {
 

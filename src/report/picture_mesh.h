@@ -11,8 +11,8 @@
 // with the threshold).
 #pragma once
 
-#include "sherd/io/render_png.h"
-#include "sherd/io/write_result.h"
+#include "sherd/report/render_png.h"
+#include "sherd/report/write_result.h"
 #include "sherd/vertex_order.h"
 
 #include <string>

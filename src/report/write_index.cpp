@@ -1,5 +1,5 @@
 // OUTDIR/index.html and the thumbnails it shows (write_index.h).
-#include "sherd/io/write_index.h"
+#include "sherd/report/write_index.h"
 
 #include "sherd/io/write_mesh.h"
 

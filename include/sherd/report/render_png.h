@@ -10,14 +10,14 @@
 // any warning; and a plot of the roughness the face types were judged by,
 // per face, with the threshold marked, so that a weak split shows.
 //
-// Rendering is a small z-buffer rasteriser of our own (src/io/raster.cpp),
+// Rendering is a small z-buffer rasteriser of our own (src/report/raster.cpp),
 // not VTK or OpenGL: the picture needs opaque triangles, a headlight and
 // lines, which is a few hundred lines of code, runs with no display and no
 // GPU, renders a 1M-vertex fragment from six views in well under a second
 // on two cores, and costs no dependency beyond libpng and FreeType.
 #pragma once
 
-#include "sherd/io/write_result.h"
+#include "sherd/report/write_result.h"
 
 #include <Eigen/Core>
 
