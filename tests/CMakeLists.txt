@@ -44,6 +44,16 @@ add_test(NAME layers_check_catches_io_including_the_pipeline
          COMMAND ${CMAKE_COMMAND} -DSELF_TEST=${CMAKE_CURRENT_BINARY_DIR}/layers_self_test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 
+# find_package(sherd) from an install: `cmake --install` into a folder of
+# the build, then a consumer project of one source file (install_consumer/)
+# configured, built and run against it with sherd::sherd and sherd::eval.
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "install_consumer: read 4 vertices, [0-9]+ faces, adjusted Rand index 1")
+
 # The real-scan tests say why they do not run and how to point them at the
 # scans: with SHERD_REAL_DATA naming a folder without them, they fail with
 # that line.
