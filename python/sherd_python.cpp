@@ -1,10 +1,11 @@
 // The Python module `sherd._sherd` (issue 9): numpy arrays in, numpy arrays
 // out, over the same library calls the CLI makes. Parameters are keywords
 // named as the CLI flags and JSON keys (for_each_param, for_each_threshold);
-// array problems raise ValueError with the problem the CLI prints for such a
-// file; the GIL is released while the pipeline runs. Input arrays are
-// copied once, into the Mesh; result arrays are views of the result's own
-// vectors, kept alive by the result object.
+// arrays go through the readers' own stage 0 (clean_mesh), so their problems
+// raise ValueError with the words the CLI prints for such a file and a mesh
+// far from 0 is re-centred as a file is; the GIL is released while the
+// pipeline runs. Result arrays are views of the result's own vectors, kept
+// alive by the result object.
 #include "sherd/errors.h"
 #include "sherd/eval/eval.h"
 #include "sherd/io/read_mesh.h"
@@ -65,16 +66,18 @@ bool has_dtype(const py::array& a) {
   return a.dtype().equal(py::dtype::of<T>());
 }
 
-template <class T>
-void copy_positions(const py::array& a, std::vector<Vec3>& out) {
+/// Copies the rows of an (n, 3) array into `out` as they are (float or double).
+template <class T, class Row>
+void copy_rows(const py::array& a, std::vector<Row>& out) {
   const auto view = a.unchecked<T, 2>();
   out.resize(static_cast<std::size_t>(view.shape(0)));
   for (py::ssize_t v = 0; v < view.shape(0); ++v)
-    out[static_cast<std::size_t>(v)] = Vec3(static_cast<Scalar>(view(v, 0)), static_cast<Scalar>(view(v, 1)),
-                                            static_cast<Scalar>(view(v, 2)));
+    out[static_cast<std::size_t>(v)] = Row(view(v, 0), view(v, 1), view(v, 2));
 }
 
-/// Copies the corners, refusing those out of [0, n) as the readers do.
+/// Copies the corners; one that cannot be a vertex index at all (negative,
+/// beyond 32 bits) is refused here with stage 0's own error, the others are
+/// checked by clean_mesh.
 template <class T>
 void copy_triangles(const py::array& a, std::size_t n, std::vector<Triangle>& out) {
   const auto view = a.unchecked<T, 2>();
@@ -84,72 +87,47 @@ void copy_triangles(const py::array& a, std::size_t n, std::vector<Triangle>& ou
       const T corner = view(t, c);
       bool outside = false;
       if constexpr (std::is_signed_v<T>) outside = corner < 0;
-      outside = outside || static_cast<std::uint64_t>(corner) >= n;
-      if (outside)
-        throw InvalidInput("F", fmt::format("face {} uses vertex {}, but there {} only {} vert{}", t, corner,
-                                            n == 1 ? "is" : "are", n, n == 1 ? "ex" : "ices"));
+      outside = outside || static_cast<std::uint64_t>(corner) > std::numeric_limits<std::uint32_t>::max();
+      if (outside) {
+        using Wide = std::conditional_t<std::is_signed_v<T>, std::int64_t, std::uint64_t>;
+        throw corner_out_of_range("F", static_cast<std::size_t>(t), static_cast<Wide>(corner), n);
+      }
       out[static_cast<std::size_t>(t)][static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(corner);
     }
 }
 
-/// The mesh of V (n×3 float32 or float64) and F (m×3 integers), cleaned as
-/// the readers clean a file (SPEC stage 0): non-finite coordinates and
-/// out-of-range corners refused, triangles with a repeated corner or zero
-/// area dropped and counted, no triangles left refused.
+/// The mesh of V (n×3 float32 or float64) and F (m×3 integers), through
+/// clean_mesh: refused and cleaned as the readers clean a file (stage 0),
+/// with their messages, and re-centred as they re-centre one far from 0.
+/// float64 positions are kept as the file readers keep double ones
+/// (LoadedMesh::input_positions), and written back so.
 /// \throw InvalidInput ("V: ..." / "F: ...") as the CLI reports a file.
 LoadedMesh mesh_from_arrays(py::handle V, py::handle F) {
   const py::array positions = matrix(V, "V");
   const py::array triangles = matrix(F, "F");
-  LoadedMesh loaded;
-  Mesh& mesh = loaded.mesh;
+  RawMesh raw;
   if (has_dtype<float>(positions))
-    copy_positions<float>(positions, mesh.positions);
+    copy_rows<float>(positions, raw.positions);
   else if (has_dtype<double>(positions))
-    copy_positions<double>(positions, mesh.positions);
+    copy_rows<double>(positions, raw.double_positions);
   else
     throw py::value_error(fmt::format("V must be float32 or float64, not {}", dtype_name(positions)));
-  const std::size_t n = mesh.vertex_count();
-  if (n > std::numeric_limits<std::uint32_t>::max())
-    throw InvalidInput("V", fmt::format("{} vertices, more than 32-bit indices can address", n));
-  for (std::size_t v = 0; v < n; ++v)
-    if (!mesh.positions[v].allFinite()) throw InvalidInput("V", fmt::format("vertex {} has a non-finite coordinate", v));
+  const std::size_t n = raw.vertex_count();
 
   const char kind = triangles.dtype().kind();
   const auto item = triangles.itemsize();
-  if (kind == 'i' && item == 1) copy_triangles<std::int8_t>(triangles, n, mesh.triangles);
-  else if (kind == 'i' && item == 2) copy_triangles<std::int16_t>(triangles, n, mesh.triangles);
-  else if (kind == 'i' && item == 4) copy_triangles<std::int32_t>(triangles, n, mesh.triangles);
-  else if (kind == 'i' && item == 8) copy_triangles<std::int64_t>(triangles, n, mesh.triangles);
-  else if (kind == 'u' && item == 1) copy_triangles<std::uint8_t>(triangles, n, mesh.triangles);
-  else if (kind == 'u' && item == 2) copy_triangles<std::uint16_t>(triangles, n, mesh.triangles);
-  else if (kind == 'u' && item == 4) copy_triangles<std::uint32_t>(triangles, n, mesh.triangles);
-  else if (kind == 'u' && item == 8) copy_triangles<std::uint64_t>(triangles, n, mesh.triangles);
+  if (kind == 'i' && item == 1) copy_triangles<std::int8_t>(triangles, n, raw.triangles);
+  else if (kind == 'i' && item == 2) copy_triangles<std::int16_t>(triangles, n, raw.triangles);
+  else if (kind == 'i' && item == 4) copy_triangles<std::int32_t>(triangles, n, raw.triangles);
+  else if (kind == 'i' && item == 8) copy_triangles<std::int64_t>(triangles, n, raw.triangles);
+  else if (kind == 'u' && item == 1) copy_triangles<std::uint8_t>(triangles, n, raw.triangles);
+  else if (kind == 'u' && item == 2) copy_triangles<std::uint16_t>(triangles, n, raw.triangles);
+  else if (kind == 'u' && item == 4) copy_triangles<std::uint32_t>(triangles, n, raw.triangles);
+  else if (kind == 'u' && item == 8) copy_triangles<std::uint64_t>(triangles, n, raw.triangles);
   else throw py::value_error(fmt::format("F must be an integer array, not {}", dtype_name(triangles)));
 
-  CleaningReport& report = loaded.cleaning;
-  report.format = "numpy";
-  report.file_vertices = n;
-  report.file_faces = mesh.triangle_count();
-  std::vector<std::uint8_t> used(n, 0);
-  std::size_t kept = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const auto& p = mesh.positions;
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++report.dropped_repeated_corner;
-    } else if ((p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]) == Vec3::Zero()) {
-      ++report.dropped_zero_area;
-    } else {
-      mesh.triangles[kept++] = t;
-      used[t[0]] = used[t[1]] = used[t[2]] = 1;
-    }
-  }
-  mesh.triangles.resize(kept);
-  if (mesh.triangles.empty()) {
-    const std::size_t dropped = report.dropped_repeated_corner + report.dropped_zero_area;
-    throw InvalidInput("F", dropped == 0 ? std::string("no triangles")
-                                         : fmt::format("no triangles ({} dropped as degenerate)", dropped));
-  }
-  report.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  LoadedMesh loaded = clean_mesh(std::move(raw), "V", "F");
+  loaded.cleaning.format = "numpy";
   return loaded;
 }
 
@@ -273,11 +251,23 @@ py::array owned(std::vector<Item>&& values, std::vector<py::ssize_t> shape) {
 }
 
 static_assert(sizeof(Vec3) == 3 * sizeof(Scalar) && sizeof(Triangle) == 3 * sizeof(std::uint32_t));
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
 
-py::tuple mesh_arrays(Mesh&& mesh) {
-  const auto n = static_cast<py::ssize_t>(mesh.vertex_count()), m = static_cast<py::ssize_t>(mesh.triangle_count());
-  return py::make_tuple(owned<Scalar>(std::move(mesh.positions), {n, 3}),
-                        owned<std::uint32_t>(std::move(mesh.triangles), {m, 3}));
+/// (V, F) of a mesh, V where its vertices are (origin + positions): the
+/// file's double positions as float64 when `double_positions` has them,
+/// else float32, which for float input is the file's value exactly.
+py::tuple mesh_arrays(Mesh&& mesh, std::vector<Eigen::Vector3d>&& double_positions = {}) {
+  const auto n = static_cast<py::ssize_t>(mesh.vertex_count());
+  const auto m = static_cast<py::ssize_t>(mesh.triangle_count());
+  py::object V;
+  if (!double_positions.empty()) {
+    V = owned<double>(std::move(double_positions), {n, 3});
+  } else {
+    if (mesh.origin != Eigen::Vector3d::Zero())
+      for (Vec3& p : mesh.positions) p = (mesh.origin + p.cast<double>()).cast<Scalar>();
+    V = owned<Scalar>(std::move(mesh.positions), {n, 3});
+  }
+  return py::make_tuple(V, owned<std::uint32_t>(std::move(mesh.triangles), {m, 3}));
 }
 
 py::dict threshold_dict(const RoughThreshold& t) {
@@ -510,7 +500,7 @@ PYBIND11_MODULE(_sherd, m) {
       py::gil_scoped_release release;
       loaded = read_mesh(path);
     }
-    py::tuple mesh = mesh_arrays(std::move(loaded.mesh));
+    py::tuple mesh = mesh_arrays(std::move(loaded.mesh), std::move(loaded.input_positions));
     if (!properties) return mesh;
     py::dict props;
     for (auto& [name, values] : loaded.vertex_properties) {
@@ -519,7 +509,8 @@ PYBIND11_MODULE(_sherd, m) {
     }
     return py::make_tuple(mesh[0], mesh[1], props);
   }, py::arg("path"), py::arg("properties") = false,
-     "Reads a mesh file: (V, F), or (V, F, vertex properties) with properties=True");
+     "Reads a mesh file: (V, F), or (V, F, vertex properties) with properties=True; V is float64 when the file "
+     "stores double positions (text formats, double or integer PLY), else float32");
 
   m.def("write_result", [](const std::filesystem::path& base, py::handle V, py::handle F, const Result& r,
                            const std::string& input) {
@@ -528,6 +519,7 @@ PYBIND11_MODULE(_sherd, m) {
       throw py::value_error(fmt::format("V has {} vertices, the result {}", loaded.mesh.vertex_count(), r.vertices()));
     ResultContext context = r.context;
     context.input = input;
+    context.input_positions = loaded.input_positions;
     py::gil_scoped_release release;
     const auto paths = write_result(base, loaded.mesh, r.result, context);
     return std::vector<std::string>{paths[0].string(), paths[1].string(), paths[2].string()};

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -499,6 +500,100 @@ TEST_F(ReadMesh, FarFromTheOriginFloatPositionsComeBackExactly) {
   const LoadedMesh again = read_mesh(dir_ / "again.ply");
   for (std::size_t v = 0; v < exact.size(); ++v)
     EXPECT_EQ(absolute(again.mesh, v), grid.positions[v].cast<double>()) << "vertex " << v;
+}
+
+/// The problem after "NAME: " in the message of the InvalidInput `call` throws.
+template <class Call>
+std::string problem_of(Call&& call, const std::string& name) {
+  try {
+    (void)call();
+  } catch (const InvalidInput& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(name + ": ", 0), 0u) << message;
+    return message.substr(std::min(message.size(), name.size() + 2));
+  }
+  ADD_FAILURE() << "no InvalidInput for " << name;
+  return "";
+}
+
+TEST_F(ReadMesh, CleanMeshRefusesAsTheReadersWithTheirWords) {
+  // Arrays in memory (the Python module's) and an OBJ file of the same
+  // mesh: the same problem in the same words, vertex problems under the
+  // name of the positions, triangle problems under that of the triangles.
+  struct Case {
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<Triangle> triangles;
+    bool about_vertices;
+  };
+  const std::vector<Eigen::Vector3d> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  auto with = [&](std::size_t v, double x) {
+    auto p = square;
+    p[v].x() = x;
+    return p;
+  };
+  const std::vector<Case> cases{
+      {with(2, std::numeric_limits<double>::quiet_NaN()), {{0, 1, 2}}, true},
+      {with(1, std::numeric_limits<double>::infinity()), {{0, 1, 2}}, true},
+      {with(3, 1e300), {{0, 1, 2}}, true},  // finite in double, beyond float
+      {square, {{0, 1, 2}, {0, 2, 9}}, false},
+      {square, {{0, 0, 1}, {1, 2, 2}}, false},  // repeated corners only
+      {square, {{0, 1, 1}, {0, 1, 3}, {1, 1, 2}}, true},  // one usable: no error
+      {{}, {}, false},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    std::string obj;
+    for (const Eigen::Vector3d& p : c.positions) obj += fmt::format("v {} {} {}\n", p.x(), p.y(), p.z());
+    for (const Triangle& t : c.triangles) obj += fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    const fs::path file = write(fmt::format("case{}.obj", i), obj.empty() ? "# nothing\n" : obj);
+    RawMesh raw{.positions = {}, .double_positions = c.positions, .triangles = c.triangles};
+    if (i == 5) {
+      const LoadedMesh from_file = read_mesh(file);
+      const LoadedMesh from_memory = clean_mesh(raw, "V", "F");
+      EXPECT_EQ(from_memory.mesh.triangles, from_file.mesh.triangles);
+      EXPECT_EQ(from_memory.cleaning.dropped_repeated_corner, 2u);
+      EXPECT_EQ(from_memory.cleaning.unreferenced_vertices, from_file.cleaning.unreferenced_vertices);
+      continue;
+    }
+    const std::string from_file = problem_of([&] { return read_mesh(file); }, file.string());
+    const std::string from_memory =
+        problem_of([&] { return clean_mesh(raw, "V", "F"); }, c.about_vertices ? "V" : "F");
+    EXPECT_FALSE(from_file.empty()) << "case " << i;
+    EXPECT_EQ(from_memory, from_file) << "case " << i;
+  }
+  // A corner that does not fit a Triangle at all, met by the caller.
+  EXPECT_EQ(std::string(corner_out_of_range("F", 3, std::int64_t{-1}, 4).what()),
+            "F: face 3 uses vertex -1, but there are only 4 vertices");
+  EXPECT_EQ(std::string(corner_out_of_range("F", 0, std::uint64_t{1} << 40, 1).what()),
+            "F: face 0 uses vertex 1099511627776, but there is only 1 vertex");
+}
+
+TEST_F(ReadMesh, CleanMeshRecentresAsTheReaders) {
+  // The same far-off grid as a double PLY and as arrays in memory, double
+  // and float: the same origin and relative positions as the reader's.
+  const auto [grid, exact] = jittered_grid({1e6 + 0.123, 2e6 + 0.456, 1e5 + 0.789});
+  write_ply(dir_ / "double.ply", grid, {}, exact);
+  const LoadedMesh file = read_mesh(dir_ / "double.ply");
+  const LoadedMesh memory =
+      clean_mesh({.positions = {}, .double_positions = exact, .triangles = grid.triangles}, "V");
+  EXPECT_NE(file.mesh.origin, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.mesh.origin, file.mesh.origin);
+  EXPECT_EQ(memory.mesh.positions, file.mesh.positions);
+  EXPECT_EQ(memory.input_positions, exact);
+  EXPECT_EQ(memory.cleaning.file_vertices, exact.size());
+  EXPECT_EQ(memory.cleaning.file_faces, grid.triangles.size());
+
+  std::vector<Vec3> floats;
+  for (const Eigen::Vector3d& p : exact) floats.push_back(p.cast<float>());
+  Mesh float_grid = grid;
+  float_grid.positions = floats;
+  write_ply(dir_ / "float.ply", float_grid, {});
+  const LoadedMesh float_file = read_mesh(dir_ / "float.ply");
+  const LoadedMesh float_memory =
+      clean_mesh({.positions = floats, .double_positions = {}, .triangles = grid.triangles}, "V");
+  EXPECT_EQ(float_memory.mesh.origin, float_file.mesh.origin);
+  EXPECT_EQ(float_memory.mesh.positions, float_file.mesh.positions);
+  EXPECT_TRUE(float_memory.input_positions.empty());
 }
 
 TEST_F(ReadMesh, FromMemoryMatchesFile) {

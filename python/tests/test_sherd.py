@@ -149,7 +149,7 @@ def with_nan(value):
     (TRI_V, np.hstack([TRI_F, TRI_F[:, :1]]), r"F must be an \(n, 3\) array"),
     (with_nan(np.nan), TRI_F, "V: vertex 2 has a non-finite coordinate"),
     (with_nan(np.inf), TRI_F, "V: vertex 2 has a non-finite coordinate"),
-    (with_nan(1e300), TRI_F, "V: vertex 2 has a non-finite coordinate"),  # beyond float32, as a file
+    (with_nan(1e300), TRI_F, "V: vertex 2 has a coordinate beyond float range"),  # finite in float64 only
     (TRI_V, np.array([[0, 1, 2], [0, 1, 7]]), "F: face 1 uses vertex 7, but there are only 4 vertices"),
     (TRI_V, np.array([[0, 1, -1]]), "F: face 0 uses vertex -1, but there are only 4 vertices"),
     (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int32), "F: no triangles"),
@@ -161,10 +161,19 @@ def test_bad_arrays_raise_value_error(V, F, message):
             call(V, F)
 
 
+def write_obj(path, V, F):
+    """An OBJ of V (every digit of float64) and F."""
+    lines = ["v %r %r %r" % tuple(float(c) for c in p) for p in np.asarray(V, dtype=np.float64)]
+    lines += ["f %d %d %d" % tuple(t + 1) for t in np.asarray(F)]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
 def test_bad_array_messages_are_the_clis(tmp_path):
     """The problem after 'V: ' / 'F: ' is the one the CLI prints after the file name."""
-    for V, F, array in [(with_nan(np.nan), TRI_F, "V"), (TRI_V, np.array([[0, 1, 2], [0, 1, 7]]), "F")]:
-        ply = write_ply(tmp_path / "bad.ply", V, F)
+    for V, F, array in [(with_nan(np.nan), TRI_F, "V"), (with_nan(1e300), TRI_F, "V"),
+                        (TRI_V, np.array([[0, 1, 2], [0, 1, 7]]), "F"), (TRI_V, np.array([[0, 0, 1]]), "F")]:
+        ply = write_obj(tmp_path / "bad.obj", V, F)
         out = cli("segment", ply, "-o", tmp_path / "out", "-q")
         assert out.returncode != 0
         problem = out.stderr.strip().split(f"{ply}: ", 1)[1]
@@ -181,6 +190,38 @@ def test_float32_and_float64_agree(brick):
     # Non-contiguous views are read as they are, without a copy first.
     c = sherd.segment(np.asfortranarray(V), F[:, [0, 1, 2]])
     np.testing.assert_array_equal(a.segment, c.segment)
+
+
+@pytest.mark.parametrize("offset", [1e4, 1e5, 1e6])
+def test_far_from_the_origin_gives_the_labels_at_the_origin(brick, offset):
+    """float64 positions are re-centred as the readers re-centre a file, so a
+    fragment in georeferenced coordinates gets the labels it gets at 0."""
+    V, F, _, _ = brick
+    near = sherd.segment(V.astype(np.float64), F)
+    far_V = V.astype(np.float64) + np.array([offset, -2 * offset, offset / 3])
+    far = sherd.segment(far_V, F)
+    for name in ("segment", "fracture", "edge"):
+        np.testing.assert_array_equal(getattr(far, name), getattr(near, name), err_msg=name)
+    assert far.face_count == near.face_count
+
+
+def test_far_from_the_origin_is_read_and_written_back_exactly(brick, tmp_path):
+    V, F, _, _ = brick
+    far_V = V.astype(np.float64) + np.array([1e6 + 0.123, 2e6, 1e5])
+    V2, F2 = sherd.read(write_obj(tmp_path / "far.obj", far_V, F))
+    assert V2.dtype == np.float64
+    np.testing.assert_array_equal(V2, far_V)
+    np.testing.assert_array_equal(F2, F)
+    paths = sherd.write_result(tmp_path / "far", V2, F2, sherd.segment(V2, F2))
+    V3, _ = sherd.read(paths[0])
+    np.testing.assert_array_equal(V3, far_V)
+    # float32 is written as float and comes back as the same floats, not
+    # relative to the origin the analysis used.
+    far32 = V + np.float32(1e5)
+    paths = sherd.write_result(tmp_path / "far32", far32, F, sherd.segment(far32, F))
+    V4, _ = sherd.read(paths[0])
+    assert V4.dtype == np.float32
+    np.testing.assert_array_equal(V4, far32)
 
 
 def test_gil_is_released(brick):

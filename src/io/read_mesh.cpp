@@ -1,6 +1,7 @@
 // Reading a mesh: the whole file in one read, the format chosen by content
-// first and extension second, then the cleaning of stage 0 (docs/method.md) shared by all
-// formats (whose parsers have already fan-triangulated the polygons): every
+// first and extension second, then the cleaning of stage 0 (docs/method.md)
+// shared by all formats (whose parsers have already fan-triangulated the
+// polygons) and by meshes from memory (clean_mesh): every
 // coordinate is checked and the positions are re-centred when the mesh is
 // far from 0, polygons whose fan folds are triangulated again by ear
 // clipping, every index is checked, triangles with a repeated corner or an
@@ -187,16 +188,20 @@ double origin_of(double low, double high) {
   return std::round(centre / spacing) * spacing;
 }
 
-/// Stage 0 cleaning of a parsed mesh (see the top of the file), in place.
-LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) {
-  LoadedMesh loaded;
-  CleaningReport& report = loaded.cleaning;
-  report.format = std::move(parsed.format);
-  report.file_vertices = parsed.file_vertices;
-  report.file_faces = parsed.faces;
-  report.welded_vertices = parsed.welded_vertices;
+/// "face F uses vertex C, but there are only N vertices", for any integer C.
+template <class Corner>
+InvalidInput corner_error(const std::filesystem::path& name, std::size_t face, Corner corner,
+                          std::size_t vertices) {
+  return InvalidInput(name, fmt::format("face {} uses vertex {}, but there {} only {} vert{}", face, corner,
+                                        vertices == 1 ? "is" : "are", vertices,
+                                        vertices == 1 ? "ex" : "ices"));
+}
 
-  const std::size_t n = parsed.vertex_count();
+/// Stage 0 for the vertices of `raw` (see the top of the file): the count
+/// and every coordinate checked, the origin chosen and the positions made
+/// relative to it, into `loaded`.
+void place_vertices(RawMesh& raw, LoadedMesh& loaded, const std::filesystem::path& name) {
+  const std::size_t n = raw.vertex_count();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw InvalidInput(name, fmt::format("{} vertices, more than 32-bit indices can address", n));
   Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), high = -low;
@@ -208,38 +213,43 @@ LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) 
       high = high.cwiseMax(file_positions[v].template cast<double>());
     }
   };
-  check_and_bound(parsed.positions);
-  check_and_bound(parsed.double_positions);
+  check_and_bound(raw.positions);
+  check_and_bound(raw.double_positions);
   Mesh& mesh = loaded.mesh;
   if (n > 0)
     for (int axis = 0; axis < 3; ++axis) mesh.origin[axis] = origin_of(low[axis], high[axis]);
   const auto relative = [&](const Eigen::Vector3d& p) { return Vec3((p - mesh.origin).cast<float>()); };
-  if (parsed.double_positions.empty()) {
-    mesh.positions = std::move(parsed.positions);
+  if (raw.double_positions.empty()) {
+    mesh.positions = std::move(raw.positions);
     if (mesh.origin != Eigen::Vector3d::Zero())
       for (Vec3& p : mesh.positions) p = relative(p.cast<double>());
   } else {
     readers::reserve_large(mesh.positions, n);
     for (std::size_t v = 0; v < n; ++v) {
-      mesh.positions.push_back(relative(parsed.double_positions[v]));
+      mesh.positions.push_back(relative(raw.double_positions[v]));
       if (!mesh.positions.back().allFinite())
         throw InvalidInput(name, fmt::format("vertex {} has a coordinate beyond float range", v));
     }
-    loaded.input_positions = std::move(parsed.double_positions);
+    loaded.input_positions = std::move(raw.double_positions);
   }
-  const std::vector<Vec3>& positions = mesh.positions;
+}
 
-  parsed.triangulate_polygons(positions);
-  std::vector<Triangle>& triangles = parsed.triangles;
+/// Stage 0 for the triangles, once the vertices are placed: every corner
+/// checked, triangles with a repeated corner or an exactly zero cross
+/// product dropped and counted, unreferenced vertices counted, into
+/// `loaded`. `face_of(t)` is the number of the face triangle t comes from.
+template <class FaceOf>
+void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face_of, LoadedMesh& loaded,
+                           const std::filesystem::path& name) {
+  CleaningReport& report = loaded.cleaning;
+  const std::vector<Vec3>& positions = loaded.mesh.positions;
+  const std::size_t n = positions.size();
   std::vector<std::uint8_t> used(n, 0);
   std::size_t kept = 0;
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const Triangle t = triangles[i];
     for (const std::uint32_t corner : t)
-      if (corner >= n)
-        throw InvalidInput(
-            name, fmt::format("face {} uses vertex {}, but there {} only {} vert{}", parsed.face_of(i),
-                              corner, n == 1 ? "is" : "are", n, n == 1 ? "ex" : "ices"));
+      if (corner >= n) throw corner_out_of_range(name, face_of(i), std::uint64_t{corner}, n);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
       ++report.dropped_repeated_corner;
     } else if ((positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]) == Vec3::Zero()) {
@@ -256,7 +266,23 @@ LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) 
                                           : fmt::format("no triangles ({} dropped as degenerate)", dropped));
   }
   report.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
-  mesh.triangles = std::move(parsed.triangles);
+  loaded.mesh.triangles = std::move(triangles);
+}
+
+/// Stage 0 cleaning of a parsed file: clean_mesh's two steps, with the
+/// polygons whose fan folds triangulated again between them and faces
+/// numbered as the file numbers them.
+LoadedMesh clean(readers::ParsedMesh parsed, const std::filesystem::path& name) {
+  LoadedMesh loaded;
+  CleaningReport& report = loaded.cleaning;
+  report.format = std::move(parsed.format);
+  report.file_vertices = parsed.file_vertices;
+  report.file_faces = parsed.faces;
+  report.welded_vertices = parsed.welded_vertices;
+  place_vertices(parsed, loaded, name);
+  parsed.triangulate_polygons(loaded.mesh.positions);
+  keep_usable_triangles(std::move(parsed.triangles), [&](std::size_t t) { return parsed.face_of(t); }, loaded,
+                        name);
   loaded.vertex_properties = std::move(parsed.vertex_properties);
   return loaded;
 }
@@ -281,6 +307,27 @@ LoadedMesh read_mesh_from_memory(std::string_view bytes, const std::filesystem::
       return clean(readers::parse_stl(bytes, name), name);
   }
   throw InvalidInput(name, "unknown mesh format (expected .ply, .obj, .off or .stl)");
+}
+
+LoadedMesh clean_mesh(RawMesh raw, const std::filesystem::path& name,
+                      const std::filesystem::path& triangles_name) {
+  LoadedMesh loaded;
+  loaded.cleaning.file_vertices = raw.vertex_count();
+  loaded.cleaning.file_faces = raw.triangles.size();
+  place_vertices(raw, loaded, name);
+  keep_usable_triangles(std::move(raw.triangles), [](std::size_t t) { return t; }, loaded,
+                        triangles_name.empty() ? name : triangles_name);
+  return loaded;
+}
+
+InvalidInput corner_out_of_range(const std::filesystem::path& name, std::size_t face, std::int64_t corner,
+                                 std::size_t vertices) {
+  return corner_error(name, face, corner, vertices);
+}
+
+InvalidInput corner_out_of_range(const std::filesystem::path& name, std::size_t face, std::uint64_t corner,
+                                 std::size_t vertices) {
+  return corner_error(name, face, corner, vertices);
 }
 
 const std::vector<std::string>& mesh_extensions() {

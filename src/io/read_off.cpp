@@ -126,8 +126,7 @@ ParsedMesh parse_off(std::string_view bytes, const std::filesystem::path& name) 
       std::uint64_t index = 0;
       p = read_fields(lines, p, 1, &index, "face", name);
       if (index > std::numeric_limits<std::uint32_t>::max())
-        throw InvalidInput(name, fmt::format("face {} uses vertex {}, but there are only {} vertices", f,
-                                             index, mesh.double_positions.size()));
+        throw corner_out_of_range(name, f, index, mesh.double_positions.size());
       mesh.add_corner(static_cast<std::uint32_t>(index));
     }
     mesh.end_face(name);

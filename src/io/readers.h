@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sherd/errors.h"
+#include "sherd/io/read_mesh.h"
 #include "sherd/mesh.h"
 
 namespace sherd::readers {
@@ -59,23 +60,18 @@ template <class T>
 /// A mesh as a file stores it, before cleaning: positions in file order, as
 /// float or as double, and the faces fan-triangulated as they are read,
 /// their indices not yet checked.
+/// Float positions: binary PLY whose coordinates are float or narrower,
+/// binary STL. Double: the text formats (their decimals parse to the
+/// nearest double) and PLY coordinates typed double, int or uint (which
+/// float cannot all hold).
 /// Triangles are stored directly (no polygon array) because at a million
 /// vertices every extra array costs more in fresh-page faults than in copying.
-struct ParsedMesh {
+struct ParsedMesh : RawMesh {
   std::string format;  ///< CleaningReport::format
-  /// Exactly one of the two position arrays is filled. Float: binary
-  /// PLY whose coordinates are float or narrower, binary STL. Double: the
-  /// text formats (their decimals parse to the nearest double) and PLY
-  /// coordinates typed double, int or uint (which float cannot all hold).
-  std::vector<Vec3> positions;
-  std::vector<Eigen::Vector3d> double_positions;
-  std::vector<Triangle> triangles;
   std::size_t faces = 0;            ///< polygons as stored
   std::size_t file_vertices = 0;    ///< as stored; STL: three per facet
   std::size_t welded_vertices = 0;  ///< STL corners merged into an earlier one
   std::map<std::string, std::vector<double>> vertex_properties;
-
-  [[nodiscard]] std::size_t vertex_count() const { return positions.size() + double_positions.size(); }
 
   /// Adds a face of exactly three corners.
   void add_triangle(const Triangle& triangle) {

@@ -6,9 +6,11 @@
 // counted. Vertex order of the file is kept: mesh vertex i is file vertex i.
 #pragma once
 
+#include "sherd/errors.h"
 #include "sherd/mesh.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -56,6 +58,39 @@ struct LoadedMesh {
 /// Reads a mesh from bytes already in memory; `name` is used in messages and
 /// its extension as the format hint. What the fuzzers call.
 [[nodiscard]] LoadedMesh read_mesh_from_memory(std::string_view bytes, const std::filesystem::path& name);
+
+/// A mesh before stage 0: positions as a file or a caller stores them, in
+/// float or in double (only one of the two filled), and triangles whose
+/// corners are not checked yet.
+struct RawMesh {
+  std::vector<Vec3> positions;
+  std::vector<Eigen::Vector3d> double_positions;
+  std::vector<Triangle> triangles;
+
+  [[nodiscard]] std::size_t vertex_count() const { return positions.size() + double_positions.size(); }
+};
+
+/// Stage 0 on a mesh in memory: the cleaning read_mesh gives every file
+/// once it is parsed, in the same code and with the same messages (the
+/// Python module's arrays come through here). Every coordinate is checked
+/// (finite, and within float range once re-centred), the positions are
+/// re-centred when the mesh is far from 0 (LoadedMesh says how; double
+/// positions are kept in `input_positions`), every corner is checked,
+/// triangles with a repeated corner or zero area are dropped and counted,
+/// unreferenced vertices counted. Messages about vertices name `name`,
+/// those about triangles `triangles_name` (empty: `name`); a face in them
+/// is a triangle, counted from 0. The report's format is left empty.
+/// \throw InvalidInput as read_mesh does.
+[[nodiscard]] LoadedMesh clean_mesh(RawMesh raw, const std::filesystem::path& name,
+                                    const std::filesystem::path& triangles_name = {});
+
+/// The error stage 0 gives for face `face` using vertex `corner` of a mesh
+/// of `vertices` vertices: what clean_mesh throws, for a caller that meets
+/// such a corner before it fits a Triangle (a negative or 64-bit index).
+[[nodiscard]] InvalidInput corner_out_of_range(const std::filesystem::path& name, std::size_t face,
+                                               std::int64_t corner, std::size_t vertices);
+[[nodiscard]] InvalidInput corner_out_of_range(const std::filesystem::path& name, std::size_t face,
+                                               std::uint64_t corner, std::size_t vertices);
 
 /// File extensions read_mesh understands, lower case with the dot.
 [[nodiscard]] const std::vector<std::string>& mesh_extensions();
