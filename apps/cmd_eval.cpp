@@ -19,6 +19,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,6 +62,13 @@ std::vector<std::uint8_t> flags(const std::vector<double>& values) {
   return out;
 }
 
+/// The vertex property `name` as flags, or nullopt when the file has none.
+std::optional<std::vector<std::uint8_t>> flags_if_any(const LoadedMesh& loaded, const std::string& name) {
+  const auto found = loaded.vertex_properties.find(name);
+  if (found == loaded.vertex_properties.end()) return std::nullopt;
+  return flags(found->second);
+}
+
 /// Refuses a prediction that is not of the ground-truth mesh: another vertex
 /// count, or a vertex moved by more than 0.1 % of the bounding-box diagonal
 /// (the segmenter copies input positions, so they normally agree exactly).
@@ -91,11 +100,15 @@ EvalScores evaluate_files(const fs::path& truth_file, const fs::path& predicted_
   const LoadedMesh truth = read_mesh(truth_file);
   const LoadedMesh predicted = read_mesh(predicted_file);
   require_same_vertices(truth.mesh, truth_file, predicted.mesh, predicted_file);
+  // A prediction is its segments; fracture flags and edge points are
+  // scored when it has them (eval.h).
+  const auto fracture = flags_if_any(predicted, "fracture");
+  const auto edge = flags_if_any(predicted, "edge");
+  using Flags = std::optional<std::span<const std::uint8_t>>;
   return evaluate(truth.mesh, ids(property(truth, truth_file, "gt_facet")),
                   flags(property(truth, truth_file, "gt_fracture")),
                   ids(property(predicted, predicted_file, "segment")),
-                  flags(property(predicted, predicted_file, "fracture")),
-                  flags(property(predicted, predicted_file, "edge")), params);
+                  fracture ? Flags(*fracture) : std::nullopt, edge ? Flags(*edge) : std::nullopt, params);
 }
 
 /// Writes `document`; bytes of file names that are not UTF-8 become U+FFFD.
@@ -174,7 +187,11 @@ void print_row_header() {
 /// (0 for one fragment, 1 for means).
 void print_row(const std::string& label, const std::vector<std::pair<std::string, double>>& v,
                int counts_precision) {
-  const auto ratio = [&](std::string_view key) { return fmt::format("{:.3f}", value_of(v, key)); };
+  // A score the prediction could not have (no fracture flags, no edge points) is "-".
+  const auto ratio = [&](std::string_view key) {
+    const double value = value_of(v, key);
+    return std::isnan(value) ? std::string("-") : fmt::format("{:.3f}", value);
+  };
   fmt::print(kRowFormat, label, ratio("fracture_balanced_accuracy"), ratio("fracture_iou"),
              ratio("adjusted_rand_index"),
              fmt::format("{:.{}f}/{:.{}f}", value_of(v, "faces_found"), counts_precision,
@@ -192,6 +209,7 @@ void run_pair(const EvalOptions& options) {
     const std::string value = f.is_count ? fmt::format("{:.0f}", f.value) : fmt::format("{:.4g}", f.value);
     fmt::print("  {:<36} {:>10}\n", f.label, value);
   }
+  for (const std::string& note : score_notes(scores)) fmt::print("  note: {}\n", note);
   if (!options.json.empty())
     write_json(options.json, {{"ground_truth", options.ground_truth.string()},
                               {"prediction", predicted.string()},
@@ -228,6 +246,7 @@ void run_folders(const EvalOptions& options) {
     try {
       const EvalScores scores = evaluate_files(truth, predicted, options.params);
       print_row(name, values_of(scores), 0);
+      for (const std::string& note : score_notes(scores)) fmt::print("  note: {}\n", note);
       entry["scores"] = to_json(scores);
       scored.push_back(scores);
       scored_levels.push_back(level != levels.end() ? level->second : "");
@@ -243,6 +262,7 @@ void run_folders(const EvalOptions& options) {
   const ScoreMeans mean = mean_scores(scored);
   nlohmann::json by_level = nlohmann::json::object();
   if (!scored.empty()) print_row(fmt::format("mean of {}", mean.fragments), mean.values, 1);
+  for (const std::string& note : mean.notes) fmt::print("  note: {}\n", note);
   if (!levels.empty())
     for (const auto& [level, means] : mean_scores_by_group(scored, scored_levels)) {
       if (level.empty()) continue;

@@ -537,22 +537,27 @@ PYBIND11_MODULE(_sherd, m) {
       if (edg.is_none()) edg = segment.attr("edge");
       seg = segment.attr("segment");
     }
-    if (frac.is_none() || edg.is_none()) throw py::value_error("evaluate needs fracture and edge (or a Result)");
     const auto truth_facet = labels<std::int32_t>(gt_facet, n, "gt_facet");
     const auto truth_fracture = labels<std::uint8_t>(gt_fracture, n, "gt_fracture");
     const auto predicted = labels<std::int32_t>(seg, n, "segment");
-    const auto predicted_fracture = labels<std::uint8_t>(frac, n, "fracture");
-    const auto predicted_edge = labels<std::uint8_t>(edg, n, "edge");
+    // Fracture flags and edge points are scored when given (eval.h).
+    using Flags = std::optional<std::vector<std::uint8_t>>;
+    const Flags predicted_fracture = frac.is_none() ? Flags() : labels<std::uint8_t>(frac, n, "fracture");
+    const Flags predicted_edge = edg.is_none() ? Flags() : labels<std::uint8_t>(edg, n, "edge");
+    using Span = std::optional<std::span<const std::uint8_t>>;
     EvalScores scores;
     {
       py::gil_scoped_release release;
-      scores = evaluate(loaded.mesh, truth_facet, truth_fracture, predicted, predicted_fracture, predicted_edge,
+      scores = evaluate(loaded.mesh, truth_facet, truth_fracture, predicted,
+                        predicted_fracture ? Span(*predicted_fracture) : std::nullopt,
+                        predicted_edge ? Span(*predicted_edge) : std::nullopt,
                         {.edge_tolerance = edge_tolerance});
     }
     return to_python(to_json(scores));
   }, py::arg("V"), py::arg("F"), py::arg("gt_facet"), py::arg("gt_fracture"), py::arg("segment"),
      py::arg("fracture") = py::none(), py::arg("edge") = py::none(), py::arg("edge_tolerance") = 2.0,
-     "Scores a prediction (arrays, or a Result as `segment`) against ground truth, as `sherd eval`");
+     "Scores a prediction (arrays, or a Result as `segment`) against ground truth, as `sherd eval`: a dict "
+     "of scores; without fracture or edge, the scores of what is given and 'notes' saying what was left out");
 
   m.def("synth", [](const std::string& object, std::size_t vertices, std::uint64_t seed, double abrasion,
                     double noise, bool irregular, int sites, std::size_t reference_vertices) {

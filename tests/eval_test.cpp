@@ -14,11 +14,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace sherd {
 namespace {
@@ -280,6 +283,84 @@ TEST(Eval, MeansAverageEveryFieldPerGroup) {
   EXPECT_EQ(to_json(all).at("fragments").get<int>(), 2);
 }
 
+/// The value of field `key` among `fields`, or NaN when it is not there.
+double field(const std::vector<ScoreField>& fields, std::string_view key) {
+  for (const ScoreField& f : fields)
+    if (f.key == key) return f.value;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+TEST(Eval, PredictionWithoutFractureOrEdgeGetsTheOtherScoresAndANote) {
+  // A prediction that is off (a shifted fracture facet, the fracture flags
+  // of the shift, its own edge points), so that every score is something
+  // other than 0 or 1, scored with all its labels and without each kind.
+  const Mesh m = grid(10, 8);
+  const Labels truth = three_facets(m);
+  const Labels predicted = label_grid(m, [](float x, float y) -> std::pair<int, bool> {
+    if (x < 4) return {0, false};
+    return y < 5 ? std::pair{2, false} : std::pair{1, true};
+  });
+  const std::vector<std::uint8_t> edge = edge_points(m, predicted.facet);
+  const auto score = [&](std::optional<std::span<const std::uint8_t>> fracture,
+                         std::optional<std::span<const std::uint8_t>> edges) {
+    // Edges shifted by one match within half an edge length only where they do not move.
+    return evaluate(m, truth.facet, truth.fracture, predicted.facet, fracture, edges,
+                    {.edge_tolerance = 0.5});
+  };
+  const EvalScores full = score(predicted.fracture, edge);
+  const EvalScores no_fracture = score(std::nullopt, edge);
+  const EvalScores no_edge = score(predicted.fracture, std::nullopt);
+  const EvalScores segments_only = score(std::nullopt, std::nullopt);
+  ASSERT_GT(full.fracture_iou, 0.0);
+  ASSERT_LT(full.fracture_iou, 1.0);
+  ASSERT_LT(full.edge_f1, 1.0);
+  EXPECT_TRUE(score_notes(full).empty());
+  EXPECT_FALSE(to_json(full).contains("notes"));
+
+  const std::vector<std::string> fracture_scores{"fracture_balanced_accuracy", "fracture_iou",
+                                                 "fracture_faces_found"};
+  const std::vector<std::string> edge_scores{"edge_points_found", "edge_precision", "edge_recall", "edge_f1",
+                                             "outline_recall"};
+  const auto full_fields = score_fields(full);
+  for (const auto& [partial, left_out, lacks] :
+       {std::tuple{no_fracture, fracture_scores, "fracture flags"},
+        std::tuple{no_edge, edge_scores, "edge points"}}) {
+    const auto fields = score_fields(partial);
+    EXPECT_EQ(fields.size() + left_out.size(), full_fields.size());
+    // What is there is what the full prediction scores; what is not, is left out.
+    for (const ScoreField& f : fields) EXPECT_EQ(f.value, field(full_fields, f.key)) << f.key;
+    const nlohmann::json j = to_json(partial);
+    for (const std::string& key : left_out) {
+      EXPECT_TRUE(std::isnan(field(fields, key))) << key;
+      EXPECT_FALSE(j.contains(key)) << key;
+    }
+    ASSERT_EQ(score_notes(partial).size(), 1u);
+    EXPECT_NE(score_notes(partial)[0].find(lacks), std::string::npos) << score_notes(partial)[0];
+    EXPECT_EQ(j.at("notes"), nlohmann::json(score_notes(partial)));
+  }
+  EXPECT_EQ(score_fields(segments_only).size() + fracture_scores.size() + edge_scores.size(),
+            full_fields.size());
+  EXPECT_EQ(score_notes(segments_only).size(), 2u);
+  EXPECT_EQ(field(score_fields(segments_only), "adjusted_rand_index"), full.adjusted_rand_index);
+
+  // Means take each score over the fragments that have it, and say so.
+  const auto mean = [](const ScoreMeans& means, std::string_view key) {
+    for (const auto& [k, v] : means.values)
+      if (k == key) return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const EvalScores mixed[] = {full, no_edge};
+  const ScoreMeans means = mean_scores(mixed);
+  EXPECT_DOUBLE_EQ(mean(means, "edge_f1"), full.edge_f1);
+  EXPECT_DOUBLE_EQ(mean(means, "fracture_iou"), full.fracture_iou);
+  ASSERT_EQ(means.notes.size(), 1u);
+  EXPECT_NE(means.notes[0].find("mean of 1 of 2 fragments"), std::string::npos) << means.notes[0];
+  const ScoreMeans none = mean_scores(std::span(&no_fracture, 1));
+  EXPECT_TRUE(std::isnan(mean(none, "fracture_iou")));
+  ASSERT_EQ(none.notes.size(), 1u);
+  EXPECT_NE(none.notes[0].find("not scored"), std::string::npos) << none.notes[0];
+}
+
 namespace fs = std::filesystem;
 
 /// A fresh folder for one CLI test, removed afterwards.
@@ -327,6 +408,17 @@ class EvalCli : public ::testing::Test {
                                             {"edge", std::span<const std::uint8_t>(edge)}};
     write_ply(dir_ / "pred" / (name + ".segmented.ply"), m, properties);
   }
+  /// A prediction with only the given vertex properties.
+  void write_prediction(const std::string& name, const Mesh& m,
+                        std::span<const PlyVertexProperty> properties) const {
+    write_ply(dir_ / "pred" / (name + ".segmented.ply"), m, properties);
+  }
+  std::string out() const {
+    std::ifstream in(dir_ / "out.txt");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
   std::string path(const std::string& relative) const { return (dir_ / relative).string(); }
 
   fs::path dir_;
@@ -342,6 +434,55 @@ TEST_F(EvalCli, ScoresOnePairAndWritesJson) {
   EXPECT_DOUBLE_EQ(j.at("scores").at("adjusted_rand_index").get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j.at("scores").at("outline_recall").get<double>(), 1.0);
   EXPECT_EQ(j.at("scores").at("faces_found").get<int>(), 3);
+}
+
+TEST_F(EvalCli, PredictionWithoutEdgeOrFractureGetsTheOtherScoresAndANote) {
+  // The same (imperfect) prediction written whole, without `edge` and
+  // without `fracture`: every score of a partial one is the whole one's.
+  const Mesh m = grid(10, 8);
+  const Labels truth = three_facets(m);
+  write_truth("plate", m, truth);
+  const Labels predicted = label_grid(m, [](float x, float y) -> std::pair<int, bool> {
+    if (x < 4) return {0, false};
+    return y < 5 ? std::pair{2, false} : std::pair{1, true};
+  });
+  const std::vector<std::uint8_t> edge = edge_points(m, predicted.facet);
+  const PlyVertexProperty segment{"segment", std::span<const std::int32_t>(predicted.facet)};
+  const PlyVertexProperty fracture{"fracture", std::span<const std::uint8_t>(predicted.fracture)};
+  const PlyVertexProperty edges{"edge", std::span<const std::uint8_t>(edge)};
+  const std::vector<std::pair<std::string, std::vector<PlyVertexProperty>>> predictions{
+      {"whole", {segment, fracture, edges}},
+      {"no_edge", {segment, fracture}},
+      {"no_fracture", {segment, edges}}};
+  for (const auto& [name, properties] : predictions) {
+    write_prediction(name, m, properties);
+    ASSERT_EQ(run(path("gt/plate.ply") + " " + path("pred/" + name + ".segmented.ply") +
+                  " --edge-tolerance 0.5 --json " + path(name + ".json")),
+              0)
+        << name << ": " << err();
+    if (name != "whole") {
+      const std::string lacks = name == "no_edge" ? "no edge points (vertex property 'edge')"
+                                                  : "no fracture flags (vertex property 'fracture')";
+      EXPECT_NE(out().find("note: the prediction has " + lacks), std::string::npos) << out();
+    }
+  }
+  const nlohmann::json whole = json("whole.json").at("scores");
+  EXPECT_FALSE(whole.contains("notes"));
+  EXPECT_LT(whole.at("edge_f1").get<double>(), 1.0);
+  EXPECT_LT(whole.at("fracture_iou").get<double>(), 1.0);
+  for (const std::string name : {"no_edge", "no_fracture"}) {
+    const nlohmann::json partial = json(name + ".json").at("scores");
+    ASSERT_EQ(partial.at("notes").size(), 1u) << name;
+    std::size_t compared = 0;
+    for (const auto& [key, value] : partial.items()) {
+      if (key == "notes") continue;
+      EXPECT_EQ(value, whole.at(key)) << name << ": " << key;
+      ++compared;
+    }
+    EXPECT_EQ(compared, whole.size() - (name == "no_edge" ? 5 : 3)) << name;
+  }
+  EXPECT_FALSE(json("no_edge.json").at("scores").contains("edge_f1"));
+  EXPECT_FALSE(json("no_fracture.json").at("scores").contains("fracture_iou"));
 }
 
 TEST_F(EvalCli, MismatchedVertexCountNamesBothFiles) {

@@ -300,3 +300,24 @@ def test_evaluate_matches_sherd_eval(brick, tmp_path):
     assert perfect["adjusted_rand_index"] == pytest.approx(1.0)
     with pytest.raises(ValueError, match="gt_facet"):
         sherd.evaluate(V, F, gt_facet[:-1], gt_fracture, r)
+
+
+@pytest.mark.parametrize("missing, left_out", [
+    ("edge", {"edge_points_found", "edge_precision", "edge_recall", "edge_f1", "outline_recall"}),
+    ("fracture", {"fracture_balanced_accuracy", "fracture_iou", "fracture_faces_found"}),
+])
+def test_evaluate_scores_whatever_the_prediction_carries(brick, missing, left_out):
+    """Without edge (or fracture), the other scores are those of the whole
+    prediction, and a note says what was left out."""
+    V, F, gt_facet, gt_fracture = brick
+    r = sherd.segment(V, F)
+    whole = sherd.evaluate(V, F, gt_facet, gt_fracture, r.segment, r.fracture, r.edge)
+    given = {"fracture": r.fracture, "edge": r.edge}
+    del given[missing]
+    partial = sherd.evaluate(V, F, gt_facet, gt_fracture, r.segment, **given)
+    notes = partial.pop("notes")
+    assert len(notes) == 1 and f"vertex property '{missing}'" in notes[0]
+    assert "notes" not in whole
+    assert set(whole) - set(partial) == left_out
+    assert partial == {key: whole[key] for key in partial}
+

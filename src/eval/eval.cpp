@@ -167,20 +167,27 @@ void require_size(std::size_t size, std::size_t vertices, const char* name) {
 
 EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
                     std::span<const std::uint8_t> gt_fracture, std::span<const std::int32_t> segment,
-                    std::span<const std::uint8_t> fracture, std::span<const std::uint8_t> edge,
-                    const EvalParams& params) {
+                    std::optional<std::span<const std::uint8_t>> fracture_flags,
+                    std::optional<std::span<const std::uint8_t>> edge_flags, const EvalParams& params) {
   const std::size_t n = mesh.vertex_count();
   require_size(gt_facet.size(), n, "gt_facet");
   require_size(gt_fracture.size(), n, "gt_fracture");
   require_size(segment.size(), n, "segment");
-  require_size(fracture.size(), n, "fracture");
-  require_size(edge.size(), n, "edge");
+  if (fracture_flags) require_size(fracture_flags->size(), n, "fracture");
+  if (edge_flags) require_size(edge_flags->size(), n, "edge");
   if (!std::isfinite(params.edge_tolerance) || params.edge_tolerance < 0)
     throw InvalidParams(
         fmt::format("evaluate: edge tolerance {} is not a finite number ≥ 0", params.edge_tolerance));
 
   const Csr neighbours = vertex_neighbours(mesh);
   EvalScores scores;
+  scores.fracture_scored = fracture_flags.has_value();
+  scores.edges_scored = edge_flags.has_value();
+  // What the prediction does not carry reads as all zero below, and the
+  // scores made of it are not reported (score_fields).
+  const std::vector<std::uint8_t> none(fracture_flags && edge_flags ? 0 : n, 0);
+  const std::span<const std::uint8_t> fracture = fracture_flags.value_or(none);
+  const std::span<const std::uint8_t> edge = edge_flags.value_or(none);
   scores.mean_edge_length = mean_edge_length(mesh, neighbours);
   scores.edge_tolerance = params.edge_tolerance;
 
@@ -235,30 +242,82 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   return scores;
 }
 
-std::vector<ScoreField> score_fields(const EvalScores& s) {
+namespace {
+
+/// What a score needs from the prediction beyond its segments.
+enum class Needs { segments, fracture, edges };
+
+struct TaggedField {
+  ScoreField field;
+  Needs needs;
+};
+
+/// Every field of EvalScores, scored or not, in declaration order.
+std::vector<TaggedField> all_fields(const EvalScores& s) {
   const auto count = [](std::size_t c) { return static_cast<double>(c); };
+  using enum Needs;
   return {
-      {"vertices", "vertices scored", count(s.vertices), true},
-      {"unassigned_vertices", "unassigned vertices", count(s.unassigned_vertices), true},
-      {"fracture_balanced_accuracy", "fracture balanced accuracy", s.fracture_balanced_accuracy, false},
-      {"fracture_iou", "fracture IoU", s.fracture_iou, false},
-      {"rand_index", "Rand index", s.rand_index, false},
-      {"adjusted_rand_index", "adjusted Rand index", s.adjusted_rand_index, false},
-      {"faces_found", "faces found", count(s.faces_found), true},
-      {"faces_true", "faces true", count(s.faces_true), true},
-      {"fracture_faces_found", "fracture faces found", count(s.fracture_faces_found), true},
-      {"fracture_faces_true", "fracture faces true", count(s.fracture_faces_true), true},
-      {"mean_best_match_iou", "mean best-match IoU", s.mean_best_match_iou, false},
-      {"edge_points_found", "edge points found", count(s.edge_points_found), true},
-      {"edge_points_true", "edge points true", count(s.edge_points_true), true},
-      {"edge_precision", "edge precision", s.edge_precision, false},
-      {"edge_recall", "edge recall", s.edge_recall, false},
-      {"edge_f1", "edge F1", s.edge_f1, false},
-      {"outline_points_true", "outline points true", count(s.outline_points_true), true},
-      {"outline_recall", "outline recall", s.outline_recall, false},
-      {"mean_edge_length", "mean edge length", s.mean_edge_length, false},
-      {"edge_tolerance", "edge tolerance (mean edge lengths)", s.edge_tolerance, false},
+      {{"vertices", "vertices scored", count(s.vertices), true}, segments},
+      {{"unassigned_vertices", "unassigned vertices", count(s.unassigned_vertices), true}, segments},
+      {{"fracture_balanced_accuracy", "fracture balanced accuracy", s.fracture_balanced_accuracy, false},
+       fracture},
+      {{"fracture_iou", "fracture IoU", s.fracture_iou, false}, fracture},
+      {{"rand_index", "Rand index", s.rand_index, false}, segments},
+      {{"adjusted_rand_index", "adjusted Rand index", s.adjusted_rand_index, false}, segments},
+      {{"faces_found", "faces found", count(s.faces_found), true}, segments},
+      {{"faces_true", "faces true", count(s.faces_true), true}, segments},
+      {{"fracture_faces_found", "fracture faces found", count(s.fracture_faces_found), true}, fracture},
+      {{"fracture_faces_true", "fracture faces true", count(s.fracture_faces_true), true}, segments},
+      {{"mean_best_match_iou", "mean best-match IoU", s.mean_best_match_iou, false}, segments},
+      {{"edge_points_found", "edge points found", count(s.edge_points_found), true}, edges},
+      {{"edge_points_true", "edge points true", count(s.edge_points_true), true}, segments},
+      {{"edge_precision", "edge precision", s.edge_precision, false}, edges},
+      {{"edge_recall", "edge recall", s.edge_recall, false}, edges},
+      {{"edge_f1", "edge F1", s.edge_f1, false}, edges},
+      {{"outline_points_true", "outline points true", count(s.outline_points_true), true}, segments},
+      {{"outline_recall", "outline recall", s.outline_recall, false}, edges},
+      {{"mean_edge_length", "mean edge length", s.mean_edge_length, false}, segments},
+      {{"edge_tolerance", "edge tolerance (mean edge lengths)", s.edge_tolerance, false}, segments},
   };
+}
+
+bool scored(const EvalScores& s, Needs needs) {
+  return needs == Needs::segments || (needs == Needs::fracture ? s.fracture_scored : s.edges_scored);
+}
+
+/// "a, b and c": the labels of the fields that need `needs`.
+std::string labels_needing(Needs needs) {
+  std::vector<std::string_view> labels;
+  for (const TaggedField& f : all_fields({}))
+    if (f.needs == needs) labels.push_back(f.field.label);
+  std::string out;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    out += fmt::format("{}{}", i == 0 ? "" : i + 1 == labels.size() ? " and " : ", ", labels[i]);
+  return out;
+}
+
+/// What the prediction lacks when the fields needing `needs` are not scored.
+const char* lacking(Needs needs) {
+  return needs == Needs::fracture ? "fracture flags (vertex property 'fracture')"
+                                  : "edge points (vertex property 'edge')";
+}
+
+}  // namespace
+
+std::vector<std::string> score_notes(const EvalScores& scores) {
+  std::vector<std::string> notes;
+  for (const Needs needs : {Needs::fracture, Needs::edges})
+    if (!scored(scores, needs))
+      notes.push_back(fmt::format("the prediction has no {}: {} are not scored", lacking(needs),
+                                  labels_needing(needs)));
+  return notes;
+}
+
+std::vector<ScoreField> score_fields(const EvalScores& s) {
+  std::vector<ScoreField> fields;
+  for (const TaggedField& f : all_fields(s))
+    if (scored(s, f.needs)) fields.push_back(f.field);
+  return fields;
 }
 
 nlohmann::json to_json(const EvalScores& scores) {
@@ -269,19 +328,35 @@ nlohmann::json to_json(const EvalScores& scores) {
     else
       j[std::string(f.key)] = f.value;
   }
+  if (const auto notes = score_notes(scores); !notes.empty()) j["notes"] = notes;
   return j;
 }
 
 ScoreMeans mean_scores(std::span<const EvalScores> scores) {
   ScoreMeans means;
   means.fragments = scores.size();
+  if (scores.empty()) return means;
+  const std::vector<TaggedField> fields = all_fields({});
+  std::vector<double> sums(fields.size(), 0.0);
+  std::vector<std::size_t> counts(fields.size(), 0);
   for (const EvalScores& s : scores) {
-    const auto fields = score_fields(s);
-    if (means.values.empty())
-      for (const ScoreField& f : fields) means.values.emplace_back(f.key, 0.0);
-    for (std::size_t i = 0; i < fields.size(); ++i) means.values[i].second += fields[i].value;
+    const std::vector<TaggedField> values = all_fields(s);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (scored(s, values[i].needs)) sums[i] += values[i].field.value, ++counts[i];
   }
-  for (auto& value : means.values) value.second /= static_cast<double>(scores.size());
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    if (counts[i] > 0)
+      means.values.emplace_back(fields[i].field.key, sums[i] / static_cast<double>(counts[i]));
+  for (const Needs needs : {Needs::fracture, Needs::edges}) {
+    const auto with = static_cast<std::size_t>(
+        std::count_if(scores.begin(), scores.end(), [&](const EvalScores& s) { return scored(s, needs); }));
+    if (with == 0)
+      means.notes.push_back(
+          fmt::format("{}: not scored, no prediction has {}", labels_needing(needs), lacking(needs)));
+    else if (with < scores.size())
+      means.notes.push_back(fmt::format("{}: mean of {} of {} fragments, the other predictions have no {}",
+                                        labels_needing(needs), with, scores.size(), lacking(needs)));
+  }
   return means;
 }
 
@@ -301,6 +376,7 @@ nlohmann::json to_json(const ScoreMeans& means) {
   nlohmann::json j = nlohmann::json::object();
   j["fragments"] = means.fragments;
   for (const auto& [key, value] : means.values) j[key] = value;
+  if (!means.notes.empty()) j["notes"] = means.notes;
   return j;
 }
 

@@ -6,7 +6,9 @@
 //
 // Vertices that no triangle uses are left out of every score: the segmenter
 // gives them segment -1 by contract (docs/method.md, stage 0), so they say nothing
-// about its quality.
+// about its quality. A prediction scores whatever labels it carries: one
+// without fracture flags, or without edge points, gets the other scores and
+// a note saying which were left out.
 #pragma once
 
 #include "sherd/mesh.h"
@@ -16,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,6 +38,15 @@ struct EvalParams {
 struct EvalScores {
   std::size_t vertices = 0;             ///< vertices scored (those some triangle uses)
   std::size_t unassigned_vertices = 0;  ///< scored vertices with segment -1
+
+  /// Whether the prediction carried fracture flags: without them,
+  /// fracture_balanced_accuracy, fracture_iou and fracture_faces_found are
+  /// not scored (they keep their defaults and score_fields leaves them out).
+  bool fracture_scored = true;
+  /// Whether the prediction carried edge points: without them,
+  /// edge_points_found, edge_precision, edge_recall, edge_f1 and
+  /// outline_recall are not scored.
+  bool edges_scored = true;
 
   /// (TPR + TNR) / 2 per vertex, fracture being the positive class. When
   /// the ground truth has one class only, the accuracy on that class; 1 when
@@ -93,16 +105,23 @@ struct EvalScores {
 
 /// Scores the prediction (segment, fracture, edge) against the ground truth
 /// (gt_facet, gt_fracture) on `mesh`, the ground-truth mesh; every span has
-/// one value per vertex of it, a flag being set when non-zero. Linear in the
-/// mesh apart from sorting the label pairs and the kd-tree queries
-/// (n log n).
+/// one value per vertex of it, a flag being set when non-zero. A prediction
+/// without `fracture` or `edge` (nullopt) gets the scores of what it has
+/// (EvalScores::fracture_scored, edges_scored). Linear in the mesh apart
+/// from sorting the label pairs and the kd-tree queries (n log n).
 /// \throw InvalidParams when a span's size is not the vertex count or the
 ///        tolerance is negative or not finite.
 [[nodiscard]] EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
                                   std::span<const std::uint8_t> gt_fracture,
                                   std::span<const std::int32_t> segment,
-                                  std::span<const std::uint8_t> fracture, std::span<const std::uint8_t> edge,
+                                  std::optional<std::span<const std::uint8_t>> fracture,
+                                  std::optional<std::span<const std::uint8_t>> edge,
                                   const EvalParams& params = {});
+
+/// One line per group of scores left out of `scores` (no fracture flags, no
+/// edge points in the prediction), saying which and why; empty when every
+/// score was scored.
+[[nodiscard]] std::vector<std::string> score_notes(const EvalScores& scores);
 
 /// One field of EvalScores by name, for tables, JSON and means.
 struct ScoreField {
@@ -112,16 +131,22 @@ struct ScoreField {
   bool is_count;  ///< a number of things rather than a ratio or a length
 };
 
-/// Every field of `scores`, in declaration order.
+/// Every field of `scores` that was scored, in declaration order.
 [[nodiscard]] std::vector<ScoreField> score_fields(const EvalScores& scores);
 
-/// `scores` as a JSON object keyed by field name (counts as integers).
+/// `scores` as a JSON object keyed by field name (counts as integers), the
+/// fields scored only, and "notes" (score_notes) when some were not.
 [[nodiscard]] nlohmann::json to_json(const EvalScores& scores);
 
 /// The mean of every score field over several fragments.
 struct ScoreMeans {
   std::size_t fragments = 0;
-  std::vector<std::pair<std::string, double>> values;  ///< field key → mean, in field order
+  /// Field key → mean over the fragments that scored it, in field order; a
+  /// field none scored is left out.
+  std::vector<std::pair<std::string, double>> values;
+  /// One line per group of scores that some fragments did not score,
+  /// saying over how many the mean is.
+  std::vector<std::string> notes;
 };
 
 /// Mean of each field over `scores`; `values` is empty when `scores` is.
@@ -132,7 +157,8 @@ struct ScoreMeans {
 [[nodiscard]] std::map<std::string, ScoreMeans> mean_scores_by_group(std::span<const EvalScores> scores,
                                                                      std::span<const std::string> groups);
 
-/// `means` as a JSON object: "fragments" and one key per field.
+/// `means` as a JSON object: "fragments", one key per field, and "notes"
+/// when there are any.
 [[nodiscard]] nlohmann::json to_json(const ScoreMeans& means);
 
 }  // namespace sherd
