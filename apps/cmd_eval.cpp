@@ -95,8 +95,10 @@ void require_same_vertices(const Mesh& truth, const fs::path& truth_file, const 
 
 EvalScores evaluate_files(const fs::path& truth_file, const fs::path& predicted_file,
                           const EvalParams& params) {
-  if (!fs::exists(predicted_file))
-    throw IoError(predicted_file, fmt::format("missing: no prediction for {}", truth_file.string()));
+  std::error_code ec;
+  if (!fs::exists(predicted_file, ec))
+    throw IoError(predicted_file,
+                  ec ? ec.message() : fmt::format("missing: no prediction for {}", truth_file.string()));
   const LoadedMesh truth = read_mesh(truth_file);
   const LoadedMesh predicted = read_mesh(predicted_file);
   require_same_vertices(truth.mesh, truth_file, predicted.mesh, predicted_file);
@@ -152,7 +154,8 @@ void collect_levels(const nlohmann::json& node, const std::string& key,
 std::map<std::string, std::string> read_levels(const fs::path& folder) {
   std::map<std::string, std::string> levels;
   const fs::path manifest = folder / "manifest.json";
-  if (!fs::exists(manifest)) return levels;
+  std::error_code ec;
+  if (!fs::exists(manifest, ec)) return levels;
   std::ifstream in(manifest);
   const nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
   if (document.is_discarded())
@@ -199,8 +202,13 @@ void print_row(const std::string& label, const std::vector<std::pair<std::string
              ratio("mean_best_match_iou"), ratio("edge_f1"), ratio("outline_recall"));
 }
 
+// The file system is asked with error codes throughout: a path it cannot
+// follow (a link loop, a name too long) is then the IoError of the file
+// read or the folder walked, not a std::filesystem_error.
+
 void run_pair(const EvalOptions& options) {
-  const fs::path predicted = fs::is_directory(options.prediction)
+  std::error_code ec;
+  const fs::path predicted = fs::is_directory(options.prediction, ec)
                                  ? options.prediction / prediction_name(options.ground_truth)
                                  : options.prediction;
   const EvalScores scores = evaluate_files(options.ground_truth, predicted, options.params);
@@ -217,16 +225,18 @@ void run_pair(const EvalOptions& options) {
 }
 
 void run_folders(const EvalOptions& options) {
-  if (!fs::is_directory(options.prediction))
+  std::error_code ec;
+  if (!fs::is_directory(options.prediction, ec))
     throw InvalidParams(fmt::format("{} is a folder, so the prediction {} must be one too",
                                     options.ground_truth.string(), options.prediction.string()));
   std::vector<fs::path> truths;
-  for (const auto& entry : fs::directory_iterator(options.ground_truth)) {
-    const fs::path& file = entry.path();
-    if (entry.is_regular_file() && file.extension() == ".ply" &&
-        !file.stem().string().ends_with(".segmented"))
+  for (fs::directory_iterator it(options.ground_truth, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& file = it->path();
+    std::error_code regular;
+    if (it->is_regular_file(regular) && file.extension() == ".ply" && !file.stem().string().ends_with(".segmented"))
       truths.push_back(file);
   }
+  if (ec) throw IoError(options.ground_truth, "cannot list the folder: " + ec.message());
   if (truths.empty()) throw InvalidInput(options.ground_truth, "holds no .ply ground truth");
   std::sort(truths.begin(), truths.end());
   const auto levels = read_levels(options.ground_truth);
@@ -300,7 +310,8 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->callback([options] {
-    if (fs::is_directory(options->ground_truth))
+    std::error_code ec;
+    if (fs::is_directory(options->ground_truth, ec))
       run_folders(*options);
     else
       run_pair(*options);

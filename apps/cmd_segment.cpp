@@ -86,7 +86,9 @@ class Lines {
 void make_folder(const fs::path& folder) {
   std::error_code ec;
   fs::create_directories(folder, ec);
-  if (!fs::is_directory(folder)) throw IoError(folder, "cannot create output folder: " + ec.message());
+  std::error_code is_folder;
+  if (!fs::is_directory(folder, is_folder))
+    throw IoError(folder, "cannot create output folder: " + (ec ? ec : is_folder).message());
 }
 
 /// Processes one input; returns its summary line. Throws sherd::Error.
@@ -97,8 +99,14 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   const auto start = std::chrono::steady_clock::now();
   LoadedMesh loaded = read_mesh(input);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const PreparedScan prepared = prepare(loaded.mesh, params);
-  SegmentResult result = segment(prepared, params);
+  PreparedScan prepared;
+  SegmentResult result;
+  try {
+    prepared = prepare(loaded.mesh, params);
+    result = segment(prepared, params);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(input, e.what());  // the mesh in memory is this file's
+  }
   result.timings.insert(result.timings.begin(), prepared.timings.begin(), prepared.timings.end());
   result.timings.insert(result.timings.begin(), {"read", read_seconds});
   ResultContext context{input, loaded.input_positions, loaded.cleaning, params, prepared.mean_edge, 0};
@@ -158,8 +166,12 @@ void run(SegmentOptions& o) {
                  "segment its input again, or delete it\n",
                  set.string());
   // Pictures of several fragments get an index page.
-  const bool index = (o.render || o.html) && (items.size() > 1 || std::any_of(o.inputs.begin(), o.inputs.end(),
-                                                                               [](const auto& in) { return fs::is_directory(in); }));
+  const auto is_folder = [](const std::string& in) {
+    std::error_code ec;
+    return fs::is_directory(in, ec);
+  };
+  const bool index = (o.render || o.html) &&
+                     (items.size() > 1 || std::any_of(o.inputs.begin(), o.inputs.end(), is_folder));
   std::vector<IndexEntry> entries(index ? items.size() : 0);
 
   Lines lines(items.size(), !o.quiet);

@@ -1,12 +1,14 @@
 #include "sherd/vertex_order.h"
 
+#include "sherd/errors.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
+#include <string>
 
 namespace sherd {
 namespace {
@@ -34,7 +36,9 @@ VertexOrder spatial_order(const Mesh& mesh) {
   // plenty for locality) above the 25-bit input index, so a plain integer
   // sort orders by cell, then by index.
   constexpr int index_bits = 25;
-  if (n >= (std::size_t{1} << index_bits)) throw std::length_error("spatial_order: more than 2^25 vertices");
+  if (n >= (std::size_t{1} << index_bits))
+    throw InvalidInput(std::to_string(n) + " vertices, more than the " + std::to_string((1 << index_bits) - 1) +
+                       " sherd analyses in one mesh");
   const float scale = static_cast<float>((1 << 13) - 1) / extent;
   std::vector<std::uint64_t> keys(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& range) {

@@ -4,6 +4,7 @@
 // the file, a non-zero exit, no output left behind).
 #include "sherd/io/read_mesh.h"
 #include "sherd/io/write_mesh.h"
+#include "sherd/report/write_html.h"
 
 #include "shapes.h"
 
@@ -332,6 +333,38 @@ TEST_F(Cli, EvalWritesItsJsonForAFileNameThatIsNotUtf8) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto scores = nlohmann::json::parse(slurp(dir_ / "scores.json"));
   EXPECT_EQ(scores["fragments"][0]["name"], "scherbe_\xef\xbf\xbd");
+}
+
+TEST_F(Cli, AFileNameThatIsNotUtf8GetsItsPage) {
+  // The page carries the report as JSON: the name's bytes that are not
+  // UTF-8 are U+FFFD there, as in NAME.json, not an internal error.
+  if (!html_viewer_available()) GTEST_SKIP() << "this build has no 3D viewer";
+  const fs::path in = write_box("scherbe_\xe9.ply");
+  const CliRun r = sherd("segment '" + in.string() + "' --html -o " + (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string page = slurp(dir_ / "out" / "scherbe_\xe9.html");
+  EXPECT_NE(page.find("scherbe_\xef\xbf\xbd"), std::string::npos);
+}
+
+TEST_F(Cli, PathsTheFileSystemCannotFollowAreOneLineNamingThem) {
+  // A link to itself: every question about it fails with ELOOP. Each
+  // command says so in its one line, not as an internal error.
+  const fs::path box = write_box("box.ply");
+  const fs::path loop = dir_ / "in" / "loop";
+  fs::create_symlink(loop, loop);
+  const std::vector<std::pair<std::string, std::string>> runs{
+      {"segment " + box.string() + " -o " + (loop / "out").string(), "cannot create output folder"},
+      {"eval " + loop.string() + " " + box.string(), "cannot open"},
+      {"eval " + box.string() + " " + loop.string(), "Too many levels of symbolic links"},
+  };
+  for (const auto& [args, problem] : runs) {
+    const CliRun r = sherd(args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(loop.string()), std::string::npos) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(problem), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+  }
 }
 
 TEST_F(Cli, EachFragmentsLineIsPrintedAsItFinishesWithoutATerminal) {

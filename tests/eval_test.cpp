@@ -6,6 +6,7 @@
 #include "sherd/eval/eval.h"
 
 #include "sherd/errors.h"
+#include "sherd/eval/calibrate.h"
 #include "sherd/io/write_mesh.h"
 
 #include <gtest/gtest.h>
@@ -362,6 +363,22 @@ TEST(Eval, PredictionWithoutFractureOrEdgeGetsTheOtherScoresAndANote) {
 }
 
 namespace fs = std::filesystem;
+
+TEST(Calibrate, APathTheFileSystemCannotFollowIsAnIoError) {
+  // A link to itself (ELOOP): read_mesh's IoError, not a std::filesystem_error.
+  const fs::path loop = fs::temp_directory_path() / ("sherd_eval_loop_" + std::to_string(::getpid()));
+  fs::remove(loop);
+  fs::create_symlink(loop, loop);
+  try {
+    (void)read_labelled_fragments(loop);
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(loop.string() + ": cannot open"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not sherd's IoError: " << e.what();
+  }
+  fs::remove(loop);
+}
 
 /// A fresh folder for one CLI test, removed afterwards.
 class EvalCli : public ::testing::Test {

@@ -3,6 +3,7 @@
 // fracture side apart from the others, and the PNG holds that image.
 #include "sherd/descriptors.h"
 #include "sherd/edge_lines.h"
+#include "sherd/errors.h"
 #include "sherd/report/render_png.h"
 #include "sherd/report/write_pictures.h"
 #include "sherd/report/write_result.h"
@@ -226,6 +227,15 @@ TEST(RenderPng, DegenerateInputsGiveASheet) {
   EXPECT_EQ(sheet.image.width, 600);
   const RenderedSheet empty = render_sheet(Mesh{}, SegmentResult{}, c, {.width = 600});
   EXPECT_EQ(empty.image.width, 600);
+}
+
+TEST(RenderPng, SizesThatWouldAskForGigabytesAreRefused) {
+  // Before any buffer is made: InvalidParams, not std::bad_alloc or length_error.
+  const BoxResult box = segmented_box();
+  EXPECT_THROW((void)render_sheet(box.mesh, box.result, box.context, {.width = 1'000'000}), InvalidParams);
+  for (const int size : {0, -256, 100'000})
+    EXPECT_THROW((void)render_thumbnail(box.mesh, box.result, size), InvalidParams) << size;
+  EXPECT_EQ(render_thumbnail(box.mesh, box.result, 32).width, 32);
 }
 
 }  // namespace

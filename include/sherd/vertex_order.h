@@ -22,6 +22,8 @@ struct VertexOrder {
 };
 
 /// The Morton order of `mesh`'s vertices and the matching triangle order.
+/// \throw InvalidInput for a mesh of 2^25 vertices or more (the key packs
+///        the vertex index in 25 bits).
 [[nodiscard]] VertexOrder spatial_order(const Mesh& mesh);
 
 /// `mesh` renumbered into `order`.

@@ -321,3 +321,16 @@ def test_evaluate_scores_whatever_the_prediction_carries(brick, missing, left_ou
     assert set(whole) - set(partial) == left_out
     assert partial == {key: whole[key] for key in partial}
 
+
+
+def test_unreadable_paths_raise_os_error_naming_them(tmp_path):
+    """A missing file, a folder and a link loop: OSError with the path and
+    the problem, as the CLI's line (no other exception type leaks out)."""
+    (tmp_path / "folder.ply").mkdir()
+    loop = tmp_path / "loop.ply"
+    loop.symlink_to(loop)
+    for path, problem in [(tmp_path / "missing.ply", "No such file"), (tmp_path / "folder.ply", "cannot read"),
+                          (loop, "Too many levels of symbolic links")]:
+        with pytest.raises(OSError, match=problem) as error:
+            sherd.read(path)
+        assert str(error.value).startswith(f"{path}: ")

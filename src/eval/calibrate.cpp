@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 
 namespace sherd {
 
@@ -29,14 +30,18 @@ LabelledFragment read_labelled_fragment(const std::filesystem::path& path) {
 
 std::vector<LabelledFragment> read_labelled_fragments(const std::filesystem::path& path) {
   std::vector<LabelledFragment> fragments;
-  if (!std::filesystem::is_directory(path)) {
+  // Error codes, so that a path the file system cannot follow (a link loop)
+  // is read_mesh's IoError, or the folder's, not a std::filesystem_error.
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) {
     fragments.push_back(read_labelled_fragment(path));
     return fragments;
   }
   std::vector<std::filesystem::path> found;
-  for (const auto& entry : std::filesystem::directory_iterator(path))
-    if (entry.path().extension() == ".ply" && entry.path().string().find(".segmented.") == std::string::npos)
-      found.push_back(entry.path());
+  for (std::filesystem::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".ply" && it->path().string().find(".segmented.") == std::string::npos)
+      found.push_back(it->path());
+  if (ec) throw IoError(path, "cannot list the folder: " + ec.message());
   std::sort(found.begin(), found.end());
   for (const auto& p : found) fragments.push_back(read_labelled_fragment(p));
   return fragments;

@@ -4,8 +4,13 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
-#include <sstream>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <utility>
 
 namespace sherd {
 
@@ -38,6 +43,13 @@ void params_from_json(const nlohmann::json& json, SegmentParams& params) {
                       : std::is_integral_v<T> ? value.is_number_integer()
                                               : value.is_number();
       if (!ok) throw InvalidParams(fmt::format("parameter {} has the wrong type ({})", key, value.type_name()));
+      if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        // get<T> would wrap a value T cannot hold (-1 into a count) without a word.
+        const bool fits = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                              : std::in_range<T>(value.get<std::int64_t>());
+        if (!fits) throw InvalidParams(fmt::format("parameter {} = {} is out of range", key, value.dump()));
+      }
       field = value.get<T>();
     });
     // Keys a report carries beside the parameters are ignored, not errors.
@@ -47,13 +59,19 @@ void params_from_json(const nlohmann::json& json, SegmentParams& params) {
 }
 
 SegmentParams read_params_file(const std::filesystem::path& path, SegmentParams defaults) {
-  std::ifstream in(path);
-  if (!in) throw IoError(path, "cannot open parameters file");
+  std::error_code ec;
+  // A folder opens as a file, and then reads as nothing.
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a folder, not a parameters file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path, "cannot open parameters file: " + std::string(std::strerror(errno)));
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InvalidInput(path, fmt::format("not valid JSON ({})", e.what()));
+    // "[json.exception.parse_error.101] parse error at line 2, ...": the words after the tag.
+    const std::string what = e.what();
+    const std::size_t tag = what.find("] ");
+    throw InvalidInput(path, "not valid JSON: " + (tag == std::string::npos ? what : what.substr(tag + 2)));
   }
   // A full report (sherd segment's NAME.json) holds them under "parameters".
   if (json.is_object() && json.contains("parameters")) json = json["parameters"];

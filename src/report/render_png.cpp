@@ -7,6 +7,7 @@
 #include "raster.h"
 #include "text.h"
 
+#include "sherd/errors.h"
 #include "sherd/version.h"
 
 #include <Eigen/Eigenvalues>
@@ -452,13 +453,33 @@ std::array<std::uint8_t, 3> line_colour(LineKind kind) {
   return {255, 255, 255};
 }
 
+namespace {
+
+/// The sizes an image of the pictures may have: a width or size that is
+/// not would ask for gigabytes (or a negative size) before drawing a pixel.
+constexpr int kMaxSheetWidth = 16000, kMaxThumbnail = 4096;
+
+void require_sheet_width(int width) {
+  if (width > kMaxSheetWidth)
+    throw InvalidParams(fmt::format("render: sheet width {} is more than {} pixels", width, kMaxSheetWidth));
+}
+
+void require_thumbnail_size(int size) {
+  if (size < 1 || size > kMaxThumbnail)
+    throw InvalidParams(fmt::format("render: thumbnail size {} is not in 1…{} pixels", size, kMaxThumbnail));
+}
+
+}  // namespace
+
 RenderedSheet render_sheet(const Mesh& mesh, const SegmentResult& r, const ResultContext& c,
                            const RenderOptions& options) {
+  require_sheet_width(options.width);
   return render_sheet(picture_mesh(mesh, r, &c.params), mesh, r, c, options);
 }
 
 RenderedSheet render_sheet(const PictureMesh& picture, const Mesh& mesh, const SegmentResult& r,
                            const ResultContext& c, const RenderOptions& options) {
+  require_sheet_width(options.width);
   text::Fonts fonts;
   Layout L;
   const int width = std::max(400, options.width);
@@ -513,10 +534,12 @@ RenderedSheet render_sheet(const PictureMesh& picture, const Mesh& mesh, const S
 }
 
 Image render_thumbnail(const Mesh& mesh, const SegmentResult& r, int size) {
+  require_thumbnail_size(size);
   return render_thumbnail(picture_mesh(mesh, r), r, size);
 }
 
 Image render_thumbnail(const PictureMesh& picture, const SegmentResult& r, int size) {
+  require_thumbnail_size(size);
   std::vector<SheetView> views{picture.views.front()};
   views[0].size = size;
   fit_views(views, picture, used_vertices(picture.mesh), std::max(2, size / 32), 0);

@@ -80,9 +80,10 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
-/// JSON that can sit inside a <script> element: "</" never appears.
+/// JSON that can sit inside a <script> element: "</" never appears. Bytes of
+/// file names that are not UTF-8 become U+FFFD, as in the JSON report.
 std::string script_json(const nlohmann::json& value) {
-  const std::string text = value.dump();
+  const std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -66,7 +66,8 @@ struct SheetView {
 [[nodiscard]] std::array<std::uint8_t, 3> line_colour(LineKind kind);
 
 struct RenderOptions {
-  /// Sheet width in pixels; the height follows from the layout (≈ 0.85 × width).
+  /// Sheet width in pixels, at most 16000 (a narrower one than 400 is drawn
+  /// 400 wide); the height follows from the layout (≈ 0.85 × width).
   int width = 1600;
 };
 
@@ -81,12 +82,14 @@ struct RenderedSheet {
 [[nodiscard]] std::vector<SheetView> principal_views(const Mesh& mesh);
 
 /// The sheet of one result. `context.input` names the fragment in the legend.
-/// \throw IoError when the font cannot be loaded.
+/// \throw IoError when the font cannot be loaded, InvalidParams for a width
+///        beyond 16000.
 [[nodiscard]] RenderedSheet render_sheet(const Mesh& mesh, const SegmentResult& result, const ResultContext& context,
                                          const RenderOptions& options = {});
 
 /// One shaded view (the first of the sheet's) on its own, `size` pixels
 /// square: the thumbnail of the batch index.
+/// \throw InvalidParams for a size outside 1…4096.
 [[nodiscard]] Image render_thumbnail(const Mesh& mesh, const SegmentResult& result, int size = 256);
 
 /// Renders the sheet and writes OUTDIR/NAME.png. Returns its path.
