@@ -139,10 +139,4 @@ std::size_t orient_consistently(Mesh& mesh) {
   return flipped;
 }
 
-RepairedMesh repair_for_analysis(const Mesh& input) {
-  RepairedMesh repaired = weld_coincident_vertices(input);
-  repaired.flipped_triangles = orient_consistently(repaired.mesh);
-  return repaired;
-}
-
 }  // namespace sherd

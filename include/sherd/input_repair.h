@@ -46,7 +46,4 @@ struct RepairedMesh {
 /// the top of the file), in place. Returns how many were flipped.
 std::size_t orient_consistently(Mesh& mesh);
 
-/// weld_coincident_vertices, then orient_consistently on the welded mesh.
-[[nodiscard]] RepairedMesh repair_for_analysis(const Mesh& input);
-
 }  // namespace sherd
