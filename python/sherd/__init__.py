@@ -15,7 +15,9 @@ lines, with the same library calls, parameters and labels as `sherd segment`.
         prepared.segment(tau=tau)           # many parameter sets
 
 Keyword parameters are the CLI flags with '_' for '-' (sherd.defaults()
-lists them); array problems raise ValueError, unknown keywords TypeError.
+lists them); array problems raise ValueError (in the readers' words, the
+arrays being cleaned and re-centred as a file is), unknown keywords
+TypeError, a file that cannot be read OSError.
 """
 from ._sherd import (Prepared, Result, __version__, defaults, evaluate, prepare, read, segment, synth,
                      write_result)
