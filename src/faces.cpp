@@ -2,8 +2,14 @@
 
 #include "sherd/normals.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <utility>
 
 namespace sherd {
 
@@ -168,6 +174,69 @@ std::size_t dissolve_faces(FaceLabels& labels, std::span<const Vec3> vertex_norm
   }
   compact_labels(labels);
   return dissolved;
+}
+
+std::size_t vote_seams(FaceLabels& labels, const Csr& neighbours, int passes) {
+  std::vector<std::int32_t>& face = labels.face_of_vertex;
+  const auto n = static_cast<std::uint32_t>(face.size());
+  std::vector<std::int32_t> wanted(n);       // per vertex: the face its vote gives
+  std::vector<std::uint8_t> votes(n), moves(n);
+  const auto each_vertex = [n](auto&& body) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::uint32_t>(0, n, 4096), std::size_t{0},
+        [&](const auto& range, std::size_t count) {
+          for (std::uint32_t v = range.begin(); v != range.end(); ++v) count += body(v);
+          return count;
+        },
+        std::plus<>());
+  };
+  std::size_t changed = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    // The vote: the face more than half of v's labelled neighbours are in.
+    const std::size_t candidates = each_vertex([&](std::uint32_t v) {
+      wanted[v] = face[v];
+      votes[v] = 0;
+      if (face[v] < 0) return false;
+      std::uint32_t labelled = 0;
+      bool seam = false;
+      for (std::uint32_t u : neighbours[v]) labelled += face[u] >= 0, seam = seam || (face[u] >= 0 && face[u] != face[v]);
+      if (!seam) return false;
+      for (std::uint32_t u : neighbours[v]) {
+        if (face[u] < 0 || face[u] == face[v]) continue;
+        std::uint32_t count = 0;
+        for (std::uint32_t w : neighbours[v]) count += face[w] == face[u];
+        if (2 * count > labelled) {
+          wanted[v] = face[u];
+          votes[v] = static_cast<std::uint8_t>(std::min<std::uint32_t>(count * 255 / labelled, 255));
+          return true;
+        }
+      }
+      return false;
+    });
+    if (candidates == 0) break;
+    // Two neighbours that would trade places (a zigzag seen from both
+    // sides) would only swap the zigzag: the clearer vote moves, and on a
+    // tie the move into the face of lower id, so that along a zigzag all the
+    // moves that stay go one way. Every decision reads the votes alone: the
+    // result does not depend on the order or the number of threads.
+    const std::size_t moved = each_vertex([&](std::uint32_t v) {
+      moves[v] = 0;
+      if (wanted[v] == face[v]) return false;
+      for (std::uint32_t u : neighbours[v])
+        if (wanted[u] == face[v] && face[u] == wanted[v] &&
+            std::pair{votes[u], -wanted[u]} > std::pair{votes[v], -wanted[v]})
+          return false;
+      moves[v] = 1;
+      return true;
+    });
+    if (moved == 0) break;
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& range) {
+      for (std::uint32_t v = range.begin(); v != range.end(); ++v)
+        if (moves[v]) face[v] = wanted[v];
+    });
+    changed += moved;
+  }
+  return changed;
 }
 
 }  // namespace sherd

@@ -472,6 +472,16 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     ++r.labels.count;
     r.fracture.push_back(0);
   }
+  // Faces carried back from an analysis mesh meet in steps of the
+  // analysis edge h, with single scan vertices and triangles standing out
+  // across them; each would be an edge line of its own (a 1M-vertex
+  // fragment had 130 lines where the same fragment at 20k has 22). Two
+  // majority votes take most of that out (18 lines; four give 17), and
+  // change no face's type.
+  if (std::any_of(p.pieces.begin(), p.pieces.end(), [](const auto& piece) { return !piece.cluster.empty(); }))
+    timed(r.timings, "seam_votes", [&] {
+      if (vote_seams(r.labels, p.neighbours, 2) > 0) compact_labels(r.labels, r.fracture);
+    });
   if (r.small_pieces > 0)
     r.warnings.push_back(fmt::format("{} loose piece{} of under {} vertices left unsegmented (one face each)",
                                      r.small_pieces, r.small_pieces == 1 ? "" : "s", min_piece_vertices));

@@ -83,6 +83,13 @@ TEST(Resampling, SameBreakAtFourTimesTheResolutionReadsTheSame) {
     SCOPED_TRACE(r == &a ? "at 0.04" : "at 0.01");
     EXPECT_EQ(std::count(r->fracture.begin(), r->fracture.end(), 1), 1);
     EXPECT_EQ(r->labels.count, 6);
+    // One line per edge of the box, the top's four outlines and eight
+    // creases, at both resolutions: carried-back faces leave no islands or
+    // broken seams. (Where three faces meet at a corner a line of two
+    // vertices can split off; the resampled box has one, as without the
+    // seam votes.)
+    EXPECT_EQ(std::count_if(r->lines.begin(), r->lines.end(), [](const EdgeLine& l) { return l.vertices.size() > 2; }),
+              12);
   }
   const auto [top_a, sides_a] = top_reads(a, coarse.patch_of_vertex());
   const auto [top_b, sides_b] = top_reads(b, fine.patch_of_vertex());

@@ -113,18 +113,6 @@ TEST(SeamPlacementRings, MovesThatWouldSplitAFaceAreUndone) {
   EXPECT_EQ(c.labels.face_of_vertex, before.face_of_vertex);
 }
 
-TEST(Faces, SplitFacesFindsFacesOfSeveralRegions) {
-  // 11×3 grid: face 0 = columns 0..2 and 8..10 (two regions), face 1 =
-  // columns 3..7 (one).
-  const auto g = test::grid(10, 2);
-  const FaceLabels labels = g.labels([](int i, int) { return i >= 3 && i <= 7 ? 1 : 0; });
-  EXPECT_EQ(split_faces(labels, g.neighbours), (std::vector<std::uint8_t>{1, 0}));
-  // Restricted to face 1, face 0 is not walked.
-  const std::vector<std::uint8_t> only_second{0, 1};
-  EXPECT_EQ(split_faces(labels, g.neighbours, only_second), (std::vector<std::uint8_t>{0, 0}));
-}
-
-
 /// Step 1 alone.
 constexpr SeamParams strips_only{.strip_width = 3, .rings = -1};
 

@@ -41,6 +41,14 @@ void compact_labels(FaceLabels& labels, std::vector<std::uint8_t>& per_face);
 [[nodiscard]] std::vector<std::uint8_t> split_faces(const FaceLabels& labels, const Csr& neighbours,
                                                     std::span<const std::uint8_t> only = {});
 
+/// Majority votes along the seams, up to `passes` times: a vertex with a
+/// neighbour in another face takes the face that holds more than half of
+/// its labelled neighbours, every vote judged on the labels of the pass
+/// before (the result does not depend on the order or the threads). A
+/// face of a vertex or two can lose them all: compact_labels after.
+/// Returns how many vertices changed face.
+std::size_t vote_seams(FaceLabels& labels, const Csr& neighbours, int passes);
+
 /// Per face: whether one of its vertices is `width` rings or more from
 /// another face.
 [[nodiscard]] std::vector<std::uint8_t> wide_faces(const FaceLabels& labels, const Csr& neighbours, int width);
