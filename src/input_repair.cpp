@@ -29,72 +29,86 @@ bool runs_from_to(const Triangle& t, std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-RepairedMesh weld_coincident_vertices(const Mesh& input) {
-  const std::size_t n = input.vertex_count();
-  std::vector<std::uint8_t> used(n, 0);
-  for (const Triangle& t : input.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
-
+RepairedMesh weld_coincident_vertices(Mesh&& input) {
   RepairedMesh out;
-  out.mesh.origin = input.origin;
-  out.mesh.positions.reserve(n);
+  out.mesh = std::move(input);
+  std::vector<Vec3>& positions = out.mesh.positions;
+  const std::size_t n = positions.size();
+  std::vector<std::uint8_t> used(n, 0);
+  for (const Triangle& t : out.mesh.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
+
+  // Welded in place: a vertex's analysis vertex is never above it, so the
+  // positions move down into their slots in one forward pass (below).
   out.analysis_vertex.resize(n);
-  // Open addressing with linear probing. A slot holds an analysis vertex in
-  // its low half and its hash's high bits in the high half, so a probe reads
-  // a position only when those agree.
+  // Open addressing with linear probing. A slot holds the first vertex of a
+  // position in its low half and its hash's high bits in the high half, so
+  // a probe reads a position only when those agree.
   const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
   constexpr std::uint64_t empty = ~std::uint64_t{0};
   std::vector<std::uint64_t> slots(capacity, empty);
+  std::uint32_t kept = 0;
   for (std::size_t v = 0; v < n; ++v) {
-    const Vec3 p = input.positions[v] + Vec3::Zero();  // -0 becomes +0
-    const std::uint64_t hash = position_hash(p), tag = hash & ~std::uint64_t{none};
-    std::size_t slot = hash & (capacity - 1);
+    const Vec3 p = positions[v] + Vec3::Zero();  // -0 becomes +0
+    positions[v] = p;
     if (used[v]) {
+      const std::uint64_t hash = position_hash(p), tag = hash & ~std::uint64_t{none};
+      std::size_t slot = hash & (capacity - 1);
       for (; slots[slot] != empty; slot = (slot + 1) & (capacity - 1))
-        if ((slots[slot] & ~std::uint64_t{none}) == tag && out.mesh.positions[slots[slot] & none] == p) break;
+        if ((slots[slot] & ~std::uint64_t{none}) == tag && positions[slots[slot] & none] == p) break;
       if (slots[slot] != empty) {
-        out.analysis_vertex[v] = static_cast<std::uint32_t>(slots[slot] & none);
+        out.analysis_vertex[v] = out.analysis_vertex[slots[slot] & none];
         ++out.welded_vertices;
         continue;
       }
+      slots[slot] = tag | v;
     }
-    const auto vertex = static_cast<std::uint32_t>(out.mesh.positions.size());
-    if (used[v]) slots[slot] = tag | vertex;
-    out.analysis_vertex[v] = vertex;
-    out.mesh.positions.push_back(p);
+    out.analysis_vertex[v] = kept++;
   }
-  out.mesh.triangles.resize(input.triangle_count());
-  for (std::size_t t = 0; t < input.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) out.mesh.triangles[t][k] = out.analysis_vertex[input.triangles[t][k]];
+  if (out.welded_vertices == 0) {
+    out.analysis_vertex = {};  // nothing moves: vertex v stays v
+    return out;
+  }
+  slots = {};
+  // Kept vertices take the next analysis vertex in turn; a welded one maps
+  // to an earlier kept one's, below that count.
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (out.analysis_vertex[v] == next) positions[next++] = positions[v];
+  positions.resize(kept);
+  for (Triangle& t : out.mesh.triangles)
+    for (std::uint32_t& c : t) c = out.analysis_vertex[c];
   return out;
 }
 
-std::size_t orient_consistently(Mesh& mesh) {
+RepairedMesh weld_coincident_vertices(const Mesh& input) { return weld_coincident_vertices(Mesh(input)); }
+
+std::size_t orient_consistently(Mesh& mesh) { return orient_consistently(mesh, vertex_triangles(mesh)); }
+
+std::size_t orient_consistently(Mesh& mesh, const Csr& around) {
   const std::size_t count = mesh.triangle_count();
   // across[3t + k]: the triangle on the other side of edge k (corners k, k+1)
   // of t; `none` on an open boundary, `several` on a non-manifold edge.
-  // Rows of the vertex–triangle adjacency hold a handful of triangles, so
-  // comparing all pairs of two rows beats a branchy merge. Each triangle is
-  // independent: this, the costly part, runs in parallel.
+  // The triangles around corner k that also have corner k+1 (a handful,
+  // whose corners sit close together in Morton order) share that edge.
+  // Each triangle is independent: this, the costly part, runs in parallel.
   constexpr std::uint32_t several = none - 1;
   std::vector<std::uint32_t> across(3 * count);
-  {
-    const Csr around = vertex_triangles(mesh);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const auto& range) {
-      for (std::size_t t = range.begin(); t != range.end(); ++t)
-        for (int k = 0; k < 3; ++k) {
-          std::uint32_t other = none;
-          int sharing = 0;
-          for (const std::uint32_t x : around[mesh.triangles[t][k]]) {
-            int hits = 0;
-            for (const std::uint32_t y : around[mesh.triangles[t][(k + 1) % 3]]) hits += x == y;
-            hits = x == t ? 0 : hits;
-            sharing += hits;
-            other = hits ? x : other;
-          }
-          across[3 * t + k] = sharing <= 1 ? other : several;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t b = mesh.triangles[t][(k + 1) % 3];
+        std::uint32_t other = none;
+        int sharing = 0;
+        for (const std::uint32_t x : around[mesh.triangles[t][k]]) {
+          const Triangle& corners = mesh.triangles[x];
+          int hits = (corners[0] == b) + (corners[1] == b) + (corners[2] == b);
+          hits = x == t ? 0 : hits;
+          sharing += hits;
+          other = hits ? x : other;
         }
-    });
-  }
+        across[3 * t + k] = sharing <= 1 ? other : several;
+      }
+  });
   std::vector<std::uint8_t> flip(count, 0), reached(count, 0);
   std::vector<std::uint32_t> queue;
   queue.reserve(count);

@@ -225,8 +225,8 @@ PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing
   });
   std::vector<std::uint8_t> boundary_edge;
   timed(p.timings, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
     p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.neighbours = vertex_neighbours(p.mesh, p.triangles_of_vertex, &boundary_edge);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
   prepare_surface(p, boundary_edge, smoothing, roughness);
@@ -323,17 +323,18 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
     p.mesh = reorder(input, p.order);
   });
   timed(t, "repair", [&] {
-    // repair_for_analysis in its two steps, the unwelded copy released
-    // before orienting (which needs about 60 bytes per triangle of its own).
-    p.repair = weld_coincident_vertices(p.mesh);
+    // Welding in place (a scan with no coincident vertices is not copied),
+    // then orienting. The vertex–triangle rows are built between the two:
+    // orienting needs them and leaves them as they are.
+    p.repair = weld_coincident_vertices(std::move(p.mesh));
     p.mesh = std::move(p.repair.mesh);
     p.repair.mesh = Mesh{};
-    p.repair.flipped_triangles = orient_consistently(p.mesh);
+    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.repair.flipped_triangles = orient_consistently(p.mesh, p.triangles_of_vertex);
   });
   std::vector<std::uint8_t> boundary_edge;
   timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh, &boundary_edge);
-    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.neighbours = vertex_neighbours(p.mesh, p.triangles_of_vertex, &boundary_edge);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
   std::vector<std::int32_t> piece_of_vertex;

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -86,6 +87,20 @@ TEST(InputRepair, CubeWhoseTrianglesCarryTheirOwnCornersWeldsToEightVertices) {
   Mesh oriented = welded.mesh;
   EXPECT_EQ(orient_consistently(oriented), 0u);
   EXPECT_EQ(oriented.triangles, welded.mesh.triangles);
+}
+
+TEST(InputRepair, MeshWithoutCoincidentVerticesWeldsInPlaceUnchanged) {
+  Mesh box = test::box(1.0, 1.0, 1.0, 0.25).mesh();
+  box.positions[0].x() = -0.0f;  // a lone −0 is still its own position, made +0
+  const Mesh before = box;
+  const Vec3* storage = box.positions.data();
+  const RepairedMesh welded = weld_coincident_vertices(std::move(box));
+  EXPECT_EQ(welded.welded_vertices, 0u);
+  EXPECT_TRUE(welded.analysis_vertex.empty());
+  EXPECT_EQ(welded.mesh.positions.data(), storage);  // no copy
+  EXPECT_EQ(welded.mesh.triangles, before.triangles);
+  EXPECT_EQ(welded.mesh.positions, before.positions);
+  EXPECT_FALSE(std::signbit(welded.mesh.positions[0].x()));
 }
 
 TEST(InputRepair, UnweldedBoxSegmentsIntoTheSixFacesOfTheWeldedBox) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace sherd {
 namespace {
 
@@ -54,6 +56,42 @@ TEST(Mesh, ClosedTetrahedronHasNoBoundary) {
   std::vector<std::uint8_t> b;
   (void)vertex_neighbours(m, &b);
   EXPECT_EQ(b, std::vector<std::uint8_t>(12, 0));
+}
+
+TEST(Mesh, RowsOfALargeMeshWithAFinAreItsDistinctNeighbours) {
+  // A 150 × 150 grid (several blocks of rows) with a fin: two triangles on
+  // one of its edges, which is then shared by four.
+  Mesh m;
+  const int side = 151;
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i) m.positions.emplace_back(float(i), float(j), 0.0f);
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * side + i); };
+  for (int j = 0; j + 1 < side; ++j)
+    for (int i = 0; i + 1 < side; ++i) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  const auto fin = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.emplace_back(70.5f, 70.5f, 1.0f);
+  m.triangles.push_back({at(70, 70), at(71, 71), fin});
+  m.triangles.push_back({at(71, 71), at(70, 70), fin});
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;  // (v, u): triangles with edge v–u
+  for (const Triangle& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      ++uses[{t[k], t[(k + 1) % 3]}];
+      ++uses[{t[(k + 1) % 3], t[k]}];
+    }
+  std::vector<std::uint8_t> boundary;
+  const Csr n = vertex_neighbours(m, &boundary);
+  ASSERT_EQ(n.rows(), m.vertex_count());
+  ASSERT_EQ(n.items.size(), uses.size());
+  auto it = uses.begin();
+  for (std::uint32_t v = 0; v < n.rows(); ++v)
+    for (std::size_t k = 0; k < n.degree(v); ++k, ++it) {
+      ASSERT_EQ(it->first, (std::pair{v, n[v][k]}));
+      EXPECT_EQ(boundary[n.offsets[v] + k], it->second == 1) << v << "–" << n[v][k];
+    }
+  EXPECT_EQ(uses.at({at(70, 70), at(71, 71)}), 4);
 }
 
 TEST(Mesh, EmptyMeshHasNoRows) {

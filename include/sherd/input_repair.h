@@ -19,7 +19,9 @@
 // positive, an open one as most of its triangles did in the input.
 //
 // Both are linear in the mesh: a hash table on the exact positions, and a
-// breadth-first search over the vertex–triangle adjacency.
+// breadth-first search over the vertex–triangle adjacency. Welding works in
+// place on a mesh handed over by value: a scan without coincident vertices
+// (the common case) is not copied at all.
 #pragma once
 
 #include "sherd/mesh.h"
@@ -33,17 +35,27 @@ namespace sherd {
 /// The mesh the analysis runs on and how it relates to the input.
 struct RepairedMesh {
   Mesh mesh;  ///< welded and oriented; triangle t is input triangle t, same origin
-  std::vector<std::uint32_t> analysis_vertex;  ///< per input vertex, its vertex in `mesh`
+  /// Per input vertex, its vertex in `mesh`; empty when no vertex was
+  /// welded (then input vertex v is vertex v of `mesh`).
+  std::vector<std::uint32_t> analysis_vertex;
   std::size_t welded_vertices = 0;    ///< input vertices merged into an earlier one
   std::size_t flipped_triangles = 0;  ///< triangles turned to agree with their piece
 };
 
 /// Welds the referenced vertices of `input` that share a position; the
-/// triangles keep their order and orientation.
+/// triangles keep their order and orientation. The result's mesh is
+/// `input` itself, welded in place.
+[[nodiscard]] RepairedMesh weld_coincident_vertices(Mesh&& input);
+
+/// The same on a copy of `input`.
 [[nodiscard]] RepairedMesh weld_coincident_vertices(const Mesh& input);
 
 /// Orients the triangles of `mesh` consistently per piece, outward (see
 /// the top of the file), in place. Returns how many were flipped.
 std::size_t orient_consistently(Mesh& mesh);
+
+/// The same with the mesh's vertex_triangles given (orienting leaves them
+/// as they are, so the caller can keep them for later stages).
+std::size_t orient_consistently(Mesh& mesh, const Csr& triangles_of_vertex);
 
 }  // namespace sherd

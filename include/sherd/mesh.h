@@ -54,6 +54,10 @@ struct Csr {
 /// built.
 [[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge = nullptr);
 
+/// The same from the mesh's vertex_triangles, when the caller has them.
+[[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex,
+                                    std::vector<std::uint8_t>* boundary_edge = nullptr);
+
 /// The triangles incident to every vertex, in triangle order.
 [[nodiscard]] Csr vertex_triangles(const Mesh& mesh);
 
