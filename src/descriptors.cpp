@@ -1,5 +1,8 @@
 #include "sherd/descriptors.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 namespace sherd {
@@ -19,14 +22,30 @@ std::vector<FaceDescriptor> describe_faces(const Mesh& mesh, const FaceLabels& l
       faces[f].vertex_count += 1;
       faces[f].mean_roughness += roughness[v];
     }
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const std::int32_t f = triangle_face[t];
-    if (f < 0) continue;
-    const Triangle& tri = mesh.triangles[t];
-    const Vec3 cross =
-        (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
-    faces[f].area += 0.5 * cross.norm();
-    weighted_normal[f] += cross;
+  // The cross products in parallel, a chunk of triangles at a time; the
+  // sums in triangle order, so that they do not depend on the threads.
+  constexpr std::size_t chunk = 65536;
+  struct Cross {
+    Vec3 vector;
+    float norm;
+  };
+  std::vector<Cross> cross(std::min(chunk, mesh.triangle_count()));
+  for (std::size_t first = 0; first < mesh.triangle_count(); first += chunk) {
+    const std::size_t last = std::min(mesh.triangle_count(), first + chunk);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 4096), [&](const auto& range) {
+      for (std::size_t t = range.begin(); t != range.end(); ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        const Vec3 c =
+            (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+        cross[t - first] = {c, c.norm()};
+      }
+    });
+    for (std::size_t t = first; t < last; ++t) {
+      const std::int32_t f = triangle_face[t];
+      if (f < 0) continue;
+      faces[f].area += 0.5 * cross[t - first].norm;
+      weighted_normal[f] += cross[t - first].vector;
+    }
   }
   for (const EdgeLine& line : lines) {
     for (auto [f, g] : {std::pair{line.face_a, line.face_b}, std::pair{line.face_b, line.face_a}}) {

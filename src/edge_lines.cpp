@@ -1,5 +1,8 @@
 #include "sherd/edge_lines.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <tuple>
 
@@ -12,35 +15,62 @@ struct BoundaryEdge {
   bool operator<(const BoundaryEdge& o) const { return std::tie(pair, v, u) < std::tie(o.pair, o.v, o.u); }
 };
 
-/// Mesh edges whose incident triangles carry exactly two faces.
+/// Whether the triangles around v carry at most one face (−1 aside): then
+/// no edge at v separates two faces and v is no junction. True of all but
+/// the few vertices along the seams, which is what makes the scan-level
+/// stage cheap.
+bool inside_one_face(std::span<const std::uint32_t> around, std::span<const std::int32_t> triangle_face) {
+  std::int32_t first = -1;
+  for (std::uint32_t t : around) {
+    const std::int32_t f = triangle_face[t];
+    if (f < 0 || f == first) continue;
+    if (first >= 0) return false;
+    first = f;
+  }
+  return true;
+}
+
+/// Mesh edges whose incident triangles carry exactly two faces, sorted.
+/// Vertices are independent: blocks of them run in parallel, each into a
+/// list of its own, joined in order.
 std::vector<BoundaryEdge> boundary_edges(const Mesh& mesh, const Csr& triangles_of_vertex,
                                          std::span<const std::int32_t> triangle_face) {
-  std::vector<BoundaryEdge> edges;
-  std::vector<std::pair<std::uint32_t, std::int32_t>> around;  // (other corner, face)
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    around.clear();
-    for (std::uint32_t t : triangles_of_vertex[v])
-      for (std::uint32_t u : mesh.triangles[t])
-        if (u > v) around.emplace_back(u, triangle_face[t]);
-    std::sort(around.begin(), around.end());
-    for (std::size_t i = 0; i < around.size();) {
-      std::size_t j = i;
-      std::int32_t first = -1, second = -1;
-      bool more = false;
-      for (; j < around.size() && around[j].first == around[i].first; ++j) {
-        const std::int32_t f = around[j].second;
-        if (f < 0 || f == first || f == second) continue;
-        if (first < 0) first = f;
-        else if (second < 0) second = f;
-        else more = true;
+  constexpr std::size_t block = 16384;
+  const std::size_t n = mesh.vertex_count(), blocks = (n + block - 1) / block;
+  std::vector<std::vector<BoundaryEdge>> found(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
+    std::vector<std::pair<std::uint32_t, std::int32_t>> around;  // (other corner, face)
+    for (std::size_t b = range.begin(); b != range.end(); ++b) {
+      std::vector<BoundaryEdge>& edges = found[b];
+      for (auto v = static_cast<std::uint32_t>(b * block); v < std::min(n, (b + 1) * block); ++v) {
+        if (inside_one_face(triangles_of_vertex[v], triangle_face)) continue;
+        around.clear();
+        for (std::uint32_t t : triangles_of_vertex[v])
+          for (std::uint32_t u : mesh.triangles[t])
+            if (u > v) around.emplace_back(u, triangle_face[t]);
+        std::sort(around.begin(), around.end());
+        for (std::size_t i = 0; i < around.size();) {
+          std::size_t j = i;
+          std::int32_t first = -1, second = -1;
+          bool more = false;
+          for (; j < around.size() && around[j].first == around[i].first; ++j) {
+            const std::int32_t f = around[j].second;
+            if (f < 0 || f == first || f == second) continue;
+            if (first < 0) first = f;
+            else if (second < 0) second = f;
+            else more = true;
+          }
+          if (second >= 0 && !more) {
+            const auto [a, c] = std::minmax(first, second);
+            edges.push_back({(std::uint64_t(a) << 32) | std::uint32_t(c), v, around[i].first});
+          }
+          i = j;
+        }
       }
-      if (second >= 0 && !more) {
-        const auto [a, b] = std::minmax(first, second);
-        edges.push_back({(std::uint64_t(a) << 32) | std::uint32_t(b), v, around[i].first});
-      }
-      i = j;
     }
-  }
+  });
+  std::vector<BoundaryEdge> edges;
+  for (const auto& part : found) edges.insert(edges.end(), part.begin(), part.end());
   std::sort(edges.begin(), edges.end());
   return edges;
 }
@@ -49,19 +79,21 @@ std::vector<BoundaryEdge> boundary_edges(const Mesh& mesh, const Csr& triangles_
 std::vector<std::uint8_t> junctions(const Mesh& mesh, const Csr& triangles_of_vertex,
                                     std::span<const std::int32_t> triangle_face) {
   std::vector<std::uint8_t> junction(mesh.vertex_count(), 0);
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    std::int32_t first = -1, second = -1;
-    for (std::uint32_t t : triangles_of_vertex[v]) {
-      const std::int32_t f = triangle_face[t];
-      if (f < 0 || f == first || f == second) continue;
-      if (first < 0) first = f;
-      else if (second < 0) second = f;
-      else {
-        junction[v] = 1;
-        break;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 16384), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      std::int32_t first = -1, second = -1;
+      for (std::uint32_t t : triangles_of_vertex[v]) {
+        const std::int32_t f = triangle_face[t];
+        if (f < 0 || f == first || f == second) continue;
+        if (first < 0) first = f;
+        else if (second < 0) second = f;
+        else {
+          junction[v] = 1;
+          break;
+        }
       }
     }
-  }
+  });
   return junction;
 }
 
@@ -104,14 +136,16 @@ std::string_view to_string(LineKind kind) {
 
 std::vector<std::int32_t> triangle_faces(std::span<const Triangle> triangles, const FaceLabels& labels) {
   std::vector<std::int32_t> face(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const std::int32_t a = labels.face_of_vertex[triangles[t][0]];
-    const std::int32_t b = labels.face_of_vertex[triangles[t][1]];
-    const std::int32_t c = labels.face_of_vertex[triangles[t][2]];
-    if (a == b || a == c) face[t] = a;
-    else if (b == c) face[t] = b;
-    else face[t] = std::min({a, b, c});
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16384), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const std::int32_t a = labels.face_of_vertex[triangles[t][0]];
+      const std::int32_t b = labels.face_of_vertex[triangles[t][1]];
+      const std::int32_t c = labels.face_of_vertex[triangles[t][2]];
+      if (a == b || a == c) face[t] = a;
+      else if (b == c) face[t] = b;
+      else face[t] = std::min({a, b, c});
+    }
+  });
   return face;
 }
 
