@@ -1,8 +1,14 @@
 #include "sherd/resampling.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <queue>
 
 namespace sherd {
 namespace {
@@ -13,11 +19,13 @@ std::vector<std::uint64_t> cell_keys(const Mesh& mesh, double cell) {
   for (const Vec3& p : mesh.positions) low = low.cwiseMin(p);
   const double scale = 1.0 / cell;
   std::vector<std::uint64_t> keys(mesh.vertex_count());
-  for (std::size_t v = 0; v < keys.size(); ++v) {
-    const Eigen::Vector3d q = (mesh.positions[v] - low).cast<double>() * scale;
-    const auto axis = [](double c) { return std::min<std::uint64_t>(static_cast<std::uint64_t>(c), 0x1fffff); };
-    keys[v] = axis(q.x()) | axis(q.y()) << 21 | axis(q.z()) << 42;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keys.size(), 16384), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      const Eigen::Vector3d q = (mesh.positions[v] - low).cast<double>() * scale;
+      const auto axis = [](double c) { return std::min<std::uint64_t>(static_cast<std::uint64_t>(c), 0x1fffff); };
+      keys[v] = axis(q.x()) | axis(q.y()) << 21 | axis(q.z()) << 42;
+    }
+  });
   return keys;
 }
 
@@ -43,13 +51,108 @@ std::uint32_t cluster_vertices(const Mesh& mesh, const Csr& neighbours, double c
   return count;
 }
 
+/// The region, among v's own and its neighbours', whose seed is nearest to
+/// v in space; region_of(u) is the region v sees at u.
+template <class RegionOf>
+std::uint32_t nearest_region(const Mesh& mesh, const Csr& neighbours, const std::vector<std::uint32_t>& representative,
+                             std::uint32_t v, std::uint32_t own, RegionOf&& region_of) {
+  const Vec3& p = mesh.positions[v];
+  std::uint32_t best = own;
+  float best_distance = (mesh.positions[representative[best]] - p).squaredNorm();
+  for (std::uint32_t u : neighbours[v]) {
+    const std::uint32_t c = region_of(u);
+    if (c == best) continue;
+    const float d = (mesh.positions[representative[c]] - p).squaredNorm();
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return best;
+}
+
+/// One pass to the nearest seed over the vertices in order, in place
+/// (Gauss–Seidel: a vertex sees the new region of the vertices before it
+/// and the old one of those after it), computed in parallel with exactly
+/// the sequential loop's result, whatever the number of threads. Blocks of
+/// vertices run at once, each seeing the other blocks' regions as they
+/// were before the pass; then, block by block in order, the few vertices
+/// that saw a region of an earlier block that has since changed are done
+/// again, with whatever that changes after them in their own block.
+/// Seeds and vertices no triangle uses keep their region.
+void nearest_seed_pass(const Mesh& mesh, const Csr& neighbours, const std::vector<std::uint32_t>& representative,
+                       std::vector<std::uint32_t>& cluster) {
+  const std::size_t n = cluster.size();
+  const std::vector<std::uint32_t> old = cluster;
+  const auto moves = [&](std::uint32_t v) { return old[v] != no_cluster && representative[old[v]] != v; };
+  // One block on one thread: the sequential loop itself.
+  const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t blocks = threads == 1 ? 1 : std::clamp<std::size_t>(n / 65536, 1, 2 * threads);
+  const auto start = [&](std::size_t b) { return static_cast<std::uint32_t>(n * b / blocks); };
+  // Per block: its vertices whose region changed in the parallel pass.
+  std::vector<std::vector<std::uint32_t>> changed(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
+    for (std::size_t b = range.begin(); b != range.end(); ++b) {
+      const std::uint32_t first = start(b), last = start(b + 1);
+      for (std::uint32_t v = first; v < last; ++v) {
+        if (!moves(v)) continue;
+        const std::uint32_t best = nearest_region(mesh, neighbours, representative, v, old[v], [&](std::uint32_t u) {
+          return u >= first && u < last ? cluster[u] : old[u];
+        });
+        if (best != old[v]) cluster[v] = best, changed[b].push_back(v);
+      }
+    }
+  });
+  // reach: vertices of later blocks next to a vertex whose region is final
+  // and differs from before the pass; they saw the old one.
+  std::vector<std::uint32_t> reach;
+  const auto reach_from = [&](std::span<const std::uint32_t> vertices, std::uint32_t last) {
+    for (std::uint32_t u : vertices)
+      if (cluster[u] != old[u])
+        for (std::uint32_t w : neighbours[u])
+          if (w >= last) reach.push_back(w);
+  };
+  std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> again;
+  std::vector<std::uint32_t> redone;
+  reach_from(changed[0], start(1));
+  for (std::size_t b = 1; b < blocks; ++b) {
+    const std::uint32_t first = start(b), last = start(b + 1);
+    for (std::uint32_t w : reach)
+      if (w >= first && w < last) again.push(w);
+    redone.clear();
+    for (std::uint32_t previous = no_cluster; !again.empty();) {
+      const std::uint32_t v = again.top();
+      again.pop();
+      if (v == previous || !moves(v)) continue;
+      previous = v;
+      const std::uint32_t best = nearest_region(mesh, neighbours, representative, v, old[v],
+                                                [&](std::uint32_t u) { return u < v ? cluster[u] : old[u]; });
+      if (best == cluster[v]) continue;
+      cluster[v] = best;
+      redone.push_back(v);
+      for (std::uint32_t w : neighbours[v])
+        if (w > v && w < last) again.push(w);
+    }
+    reach_from(changed[b], last);
+    reach_from(redone, last);
+  }
+}
+
 }  // namespace
 
 double surface_area(const Mesh& mesh) {
+  // Each triangle's cross product in parallel, a chunk at a time; the sum
+  // in triangle order, so that it does not depend on the threads.
+  constexpr std::size_t chunk = 65536;
+  std::vector<float> twice(std::min(chunk, mesh.triangle_count()));
   double area = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const Vec3& a = mesh.positions[t[0]];
-    area += 0.5 * static_cast<double>((mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a).norm());
+  for (std::size_t first = 0; first < mesh.triangle_count(); first += chunk) {
+    const std::size_t last = std::min(mesh.triangle_count(), first + chunk);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 4096), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const Triangle& t = mesh.triangles[i];
+        const Vec3& a = mesh.positions[t[0]];
+        twice[i - first] = (mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a).norm();
+      }
+    });
+    for (std::size_t i = first; i < last; ++i) area += 0.5 * static_cast<double>(twice[i - first]);
   }
   return area;
 }
@@ -124,35 +227,30 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // vertex to the region, among its own and its neighbours', whose seed is
   // nearest in space, so that regions become compact and their borders
   // straight (what makes their dual a clean triangulation).
-  for (int pass = 0; pass < 3; ++pass) {
-    for (std::uint32_t v = 0; v < n; ++v) {
-      if (out.cluster[v] == no_cluster || out.representative[out.cluster[v]] == v) continue;
-      const Vec3& p = mesh.positions[v];
-      std::uint32_t best = out.cluster[v];
-      float best_distance = (mesh.positions[out.representative[best]] - p).squaredNorm();
-      for (std::uint32_t u : neighbours[v]) {
-        const std::uint32_t c = out.cluster[u];
-        if (c == best) continue;
-        const float d = (mesh.positions[out.representative[c]] - p).squaredNorm();
-        if (d < best_distance) best_distance = d, best = c;
-      }
-      out.cluster[v] = best;
-    }
-  }
+  for (int pass = 0; pass < 3; ++pass) nearest_seed_pass(mesh, neighbours, out.representative, out.cluster);
 
   out.mesh.positions.resize(out.representative.size());
   for (std::size_t c = 0; c < out.representative.size(); ++c)
     out.mesh.positions[c] = mesh.positions[out.representative[c]];
   // Triangles across three regions, each once: rotated so that the
   // smallest corner comes first (the orientation kept), sorted, unique.
+  // Found in parallel, a block of input triangles each; the sort makes the
+  // order they are joined in irrelevant.
+  constexpr std::size_t block = 65536;
+  std::vector<std::vector<Triangle>> found((mesh.triangle_count() + block - 1) / block);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, found.size(), 1), [&](const auto& range) {
+    for (std::size_t b = range.begin(); b != range.end(); ++b)
+      for (std::size_t i = b * block; i < std::min(mesh.triangle_count(), (b + 1) * block); ++i) {
+        const Triangle& t = mesh.triangles[i];
+        Triangle c{out.cluster[t[0]], out.cluster[t[1]], out.cluster[t[2]]};
+        if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+        found[b].push_back(c);
+      }
+  });
   std::vector<Triangle>& triangles = out.mesh.triangles;
-  for (const Triangle& t : mesh.triangles) {
-    Triangle c{out.cluster[t[0]], out.cluster[t[1]], out.cluster[t[2]]};
-    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
-    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-    triangles.push_back(c);
-  }
-  std::sort(triangles.begin(), triangles.end());
+  for (const auto& part : found) triangles.insert(triangles.end(), part.begin(), part.end());
+  tbb::parallel_sort(triangles.begin(), triangles.end());
   triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
   return out;
 }

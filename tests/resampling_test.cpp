@@ -8,6 +8,7 @@
 #include "shapes.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <map>
 
@@ -38,6 +39,19 @@ TEST(Resampling, FineBoxComesOutNearTheWantedSize) {
   for (std::uint32_t c = 0; c < r.mesh.vertex_count(); ++c) EXPECT_EQ(r.cluster[r.representative[c]], c);
   for (std::uint32_t c = 0; c < r.mesh.vertex_count(); ++c)
     EXPECT_EQ(r.mesh.positions[c], fine.positions[r.representative[c]]);
+}
+
+TEST(Resampling, SameRegionsOnOneThreadAsOnMany) {
+  // About 520k vertices: the passes to the nearest seed run in several
+  // blocks at once on many threads, and as one sequential loop on one.
+  const Mesh fine = test::box_with_rough_top(2.0, 1.5, 1.0, 0.005, 1.0).mesh();
+  const Csr rings = vertex_neighbours(fine);
+  ResampledMesh one, many;
+  tbb::task_arena(1).execute([&] { one = resample(fine, rings, 30000); });
+  tbb::task_arena(8).execute([&] { many = resample(fine, rings, 30000); });
+  EXPECT_EQ(one.cluster, many.cluster);
+  EXPECT_EQ(one.representative, many.representative);
+  EXPECT_EQ(one.mesh.triangles, many.mesh.triangles);
 }
 
 TEST(Resampling, UniformEdgeLengthOfAKnownMesh) {

@@ -28,7 +28,9 @@
 // flat parts, many on rough ones), while the stages after this one read
 // rings and assume a roughly uniform sampling. Clustering is uniform and
 // linear in the mesh (two cell-cluster passes, one breadth-first pass and
-// three passes to the nearest seed, each over the edges once).
+// three passes to the nearest seed, each over the edges once). The passes
+// to the nearest seed, the cell keys, the area and the dual triangles run
+// in parallel with exactly the sequential result, whatever the threads.
 #pragma once
 
 #include "sherd/mesh.h"
