@@ -103,6 +103,38 @@ void for_each_ball(std::span<const Vec3> positions, const Csr& neighbours, float
   });
 }
 
+/// x with m x = rhs, from m's Cholesky factor L (lower): exactly the
+/// operations of Eigen 3.4's LLT::solve for a 5×5 matrix and two
+/// right-hand sides on x86-64 without FMA (its blocked triangular solver,
+/// panels of four rows and a dot product for the fifth), so the residuals
+/// keep every bit they had; written out because the general solver spent
+/// more in blocking and packing than in arithmetic (a fifth of this stage).
+Eigen::Matrix<double, 5, 2> cholesky_solve(const Eigen::Matrix<double, 5, 5>& L, const Eigen::Matrix<double, 5, 2>& rhs) {
+  Eigen::Matrix<double, 5, 2> x = rhs;
+  for (int j = 0; j < 2; ++j) {
+    // L y = rhs.
+    for (int i = 0; i < 4; ++i) {
+      x(i, j) *= 1.0 / L(i, i);
+      for (int r = i + 1; r < 4; ++r) x(r, j) -= x(i, j) * L(r, i);
+    }
+    double dot = 0;
+    for (int k = 0; k < 4; ++k) dot = L(4, k) * x(k, j) + dot;
+    x(4, j) -= dot;
+    x(4, j) *= 1.0 / L(4, 4);
+    // Lᵀ x = y.
+    for (int i = 4; i >= 1; --i) {
+      double b = 0;
+      for (int r = i + 1; r < 5; ++r) b += L(r, i) * x(r, j);
+      x(i, j) = (x(i, j) - b) * (1.0 / L(i, i));
+    }
+    dot = 0;
+    for (int k = 1; k < 5; ++k) dot = L(k, 0) * x(k, j) + dot;
+    x(0, j) -= dot;
+    x(0, j) *= 1.0 / L(0, 0);
+  }
+  return x;
+}
+
 /// The normal-fit residual of p's ball (see roughness.h): the mean squared
 /// misfit of the tangential normal m = (n·t₁, n·t₂), in p's tangent frame,
 /// fitted by least squares as c₀ + c₁x + c₂x² + c₃x³ + c₄y, where x runs
@@ -170,7 +202,8 @@ double normal_fit_residual(std::span<const Vec3> positions, std::span<const Vec3
   for (int i = 0; i < 5; ++i) moments.row(i) = moment[i].transpose();
   Eigen::Matrix<double, 5, 5> regularised = gram;
   regularised.diagonal().tail<4>().array() += ridge;
-  const Eigen::Matrix<double, 5, 2> fit = regularised.llt().solve(moments);  // positive definite by the ridge
+  // Positive definite by the ridge.
+  const Eigen::Matrix<double, 5, 2> fit = cholesky_solve(regularised.llt().matrixLLT(), moments);
   // Residual sum of squares, exact with the ridge too.
   const double squared_residuals =
       square - 2 * (fit.transpose() * moments).trace() + (fit.transpose() * gram * fit).trace();
