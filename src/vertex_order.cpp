@@ -53,18 +53,23 @@ VertexOrder spatial_order(const Mesh& mesh) {
   VertexOrder order;
   order.input_vertex.resize(n);
   std::vector<std::uint32_t> internal(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    order.input_vertex[i] = static_cast<std::uint32_t>(keys[i] & ((std::uint64_t{1} << index_bits) - 1));
-    internal[order.input_vertex[i]] = i;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      order.input_vertex[i] = static_cast<std::uint32_t>(keys[i] & ((std::uint64_t{1} << index_bits) - 1));
+      internal[order.input_vertex[i]] = static_cast<std::uint32_t>(i);
+    }
+  });
+  keys = {};
   // Triangles by their smallest internal corner (a counting sort, stable in
   // input order).
   std::vector<std::uint32_t> start(n + 1, 0), smallest(mesh.triangle_count());
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    smallest[t] = std::min({internal[tri[0]], internal[tri[1]], internal[tri[2]]});
-    ++start[smallest[t] + 1];
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangle_count(), 16384), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const Triangle& tri = mesh.triangles[t];
+      smallest[t] = std::min({internal[tri[0]], internal[tri[1]], internal[tri[2]]});
+    }
+  });
+  for (const std::uint32_t s : smallest) ++start[s + 1];
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
   order.input_triangle.resize(mesh.triangle_count());
   for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) order.input_triangle[start[smallest[t]]++] = t;
@@ -74,16 +79,22 @@ VertexOrder spatial_order(const Mesh& mesh) {
 Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
   const std::size_t n = mesh.vertex_count();
   std::vector<std::uint32_t> internal(n);
-  for (std::uint32_t i = 0; i < n; ++i) internal[order.input_vertex[i]] = i;
   Mesh out;
   out.origin = mesh.origin;
   out.positions.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.positions[i] = mesh.positions[order.input_vertex[i]];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      internal[order.input_vertex[i]] = static_cast<std::uint32_t>(i);
+      out.positions[i] = mesh.positions[order.input_vertex[i]];
+    }
+  });
   out.triangles.resize(mesh.triangle_count());
-  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-    const Triangle& tri = mesh.triangles[order.input_triangle[t]];
-    out.triangles[t] = {internal[tri[0]], internal[tri[1]], internal[tri[2]]};
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.triangles.size(), 16384), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const Triangle& tri = mesh.triangles[order.input_triangle[t]];
+      out.triangles[t] = {internal[tri[0]], internal[tri[1]], internal[tri[2]]};
+    }
+  });
   return out;
 }
 
