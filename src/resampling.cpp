@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -29,25 +30,51 @@ std::vector<std::uint64_t> cell_keys(const Mesh& mesh, double cell) {
   return keys;
 }
 
+/// The root of v's tree in `parent` (whose entries other threads may be
+/// linking): once every union is done, the smallest vertex of v's set.
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t v) {
+  for (;;) {
+    const std::uint32_t up = std::atomic_ref(parent[v]).load(std::memory_order_relaxed);
+    if (up == v) return v;
+    v = up;
+  }
+}
+
+/// Joins the sets of a and b, the larger root linked under the smaller, so
+/// that every root stays its set's smallest vertex; safe in parallel.
+void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+  for (;;) {
+    a = find_root(parent, a), b = find_root(parent, b);
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    std::uint32_t root = a;
+    if (std::atomic_ref(parent[a]).compare_exchange_weak(root, b, std::memory_order_relaxed)) return;
+  }
+}
+
 /// Cell cluster id per vertex (no_cluster where no edge touches it):
-/// vertices of one cell joined by edges inside it, found breadth first and
-/// numbered in vertex order; returns the number of clusters.
+/// vertices of one cell joined by edges inside it, numbered in the order
+/// of their smallest vertex; returns the number of clusters. The unions
+/// over the edges run in parallel; the numbering is then a scan.
 std::uint32_t cluster_vertices(const Mesh& mesh, const Csr& neighbours, double cell,
-                               std::vector<std::uint32_t>& cluster, std::vector<std::uint32_t>& queue) {
+                               std::vector<std::uint32_t>& cluster) {
   const std::vector<std::uint64_t> keys = cell_keys(mesh, cell);
   const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 16384), [&](const auto& range) {
+    for (std::uint32_t v = range.begin(); v != range.end(); ++v)
+      for (std::uint32_t u : neighbours[v])
+        if (u > v && keys[u] == keys[v]) unite(parent, v, u);
+  });
   cluster.assign(n, no_cluster);
   std::uint32_t count = 0;
-  for (std::uint32_t s = 0; s < n; ++s) {
-    if (cluster[s] != no_cluster || neighbours.degree(s) == 0) continue;
-    queue.clear();
-    queue.push_back(s);
-    cluster[s] = count;
-    for (std::size_t head = 0; head < queue.size(); ++head)
-      for (std::uint32_t u : neighbours[queue[head]])
-        if (cluster[u] == no_cluster && keys[u] == keys[s]) cluster[u] = count, queue.push_back(u);
-    ++count;
-  }
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (parent[v] == v && neighbours.degree(v) > 0) cluster[v] = count++;
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 16384), [&](const auto& range) {
+    for (std::uint32_t v = range.begin(); v != range.end(); ++v)
+      if (neighbours.degree(v) > 0) cluster[v] = cluster[find_root(parent, v)];
+  });
   return count;
 }
 
@@ -170,25 +197,39 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // the next cell) give none, or their seeds would crowd their neighbours'.
   std::vector<std::uint32_t> cell_cluster, seed, queue;
   const auto find_seeds = [&](double edge) {
-    const std::uint32_t count = cluster_vertices(mesh, neighbours, edge, cell_cluster, queue);
-    std::vector<Eigen::Vector3d> mean(count, Eigen::Vector3d::Zero());
+    const std::uint32_t count = cluster_vertices(mesh, neighbours, edge, cell_cluster);
+    // Each cluster's members in vertex order, so that its sums and its
+    // nearest member come out as a scan over the vertices gives them,
+    // with the clusters in parallel.
+    std::vector<std::uint32_t> first(count + std::size_t{1}, 0);
+    for (std::uint32_t c : cell_cluster)
+      if (c != no_cluster) ++first[c + 1];
     std::vector<std::uint32_t> members(count, 0);
-    for (std::size_t v = 0; v < n; ++v) {
-      if (cell_cluster[v] == no_cluster) continue;
-      mean[cell_cluster[v]] += mesh.positions[v].cast<double>();
-      ++members[cell_cluster[v]];
-    }
+    for (std::uint32_t c = 0; c < count; ++c) members[c] = first[c + 1], first[c + 1] += first[c];
+    std::vector<std::uint32_t> member(first[count]), cursor(first.begin(), first.end() - 1);
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (cell_cluster[v] != no_cluster) member[cursor[cell_cluster[v]]++] = v;
+    cursor = {};
+    std::vector<Eigen::Vector3d> mean(count, Eigen::Vector3d::Zero());
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 4096), [&](const auto& range) {
+      for (std::uint32_t c = range.begin(); c != range.end(); ++c)
+        for (std::uint32_t i = first[c]; i < first[c + 1]; ++i) mean[c] += mesh.positions[member[i]].cast<double>();
+    });
     double sum = 0, sum_squares = 0;
     for (std::uint32_t m : members) sum += m, sum_squares += static_cast<double>(m) * m;
     const double small = 0.25 * sum_squares / std::max(sum, 1.0);
     seed.assign(count, no_cluster);
-    std::vector<double> nearest(count, std::numeric_limits<double>::max());
-    for (std::uint32_t v = 0; v < n; ++v) {
-      const std::uint32_t c = cell_cluster[v];
-      if (c == no_cluster || members[c] < small) continue;
-      const double d = (mesh.positions[v].cast<double>() - mean[c] / members[c]).squaredNorm();
-      if (d < nearest[c]) nearest[c] = d, seed[c] = v;
-    }
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 4096), [&](const auto& range) {
+      for (std::uint32_t c = range.begin(); c != range.end(); ++c) {
+        if (members[c] < small) continue;
+        double nearest = std::numeric_limits<double>::max();
+        for (std::uint32_t i = first[c]; i < first[c + 1]; ++i) {
+          const std::uint32_t v = member[i];
+          const double d = (mesh.positions[v].cast<double>() - mean[c] / members[c]).squaredNorm();
+          if (d < nearest) nearest = d, seed[c] = v;
+        }
+      }
+    });
     return static_cast<double>(std::count_if(seed.begin(), seed.end(), [](std::uint32_t s) { return s != no_cluster; }));
   };
   // A surface crosses about 1.5·area/c² cells of a grid of edge c (random
