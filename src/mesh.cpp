@@ -15,61 +15,50 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge
 
 Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vector<std::uint8_t>* boundary_edge) {
   const std::size_t n = mesh.vertex_count();
-  // Row v: the other corners of v's triangles, sorted and deduplicated; a
-  // neighbour listed once shares a single triangle with v, so the edge is
-  // on an open boundary. Rows are built in parallel, a block of vertices
-  // into a buffer of its own (sized from the triangle counts, enough for a
-  // manifold mesh), then copied into place once their offsets are known.
-  constexpr std::size_t block = 8192;
-  const std::size_t blocks = (n + block - 1) / block;
-  std::vector<std::vector<std::uint32_t>> block_items(blocks);
-  std::vector<std::vector<std::uint8_t>> block_boundary(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t first = b * block, last = std::min(n, first + block);
-    const std::size_t bound = triangles_of_vertex.offsets[last] - triangles_of_vertex.offsets[first] + 2 * (last - first);
-    block_items[b].reserve(bound);
-    if (boundary_edge) block_boundary[b].reserve(bound);
-  }
-  Csr csr;
-  csr.offsets.assign(n + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
-    std::vector<std::uint32_t> row;
-    for (std::size_t b = range.begin(); b != range.end(); ++b) {
-      std::vector<std::uint32_t>& items = block_items[b];
-      std::vector<std::uint8_t>& boundary = block_boundary[b];
-      for (std::size_t v = b * block; v < std::min(n, (b + 1) * block); ++v) {
-        row.clear();
-        const auto around = triangles_of_vertex[v];
-        for (std::size_t i = 0; i < around.size(); ++i) {
-          if (i > 0 && around[i] == around[i - 1]) continue;  // a corner repeated: all its corners below
-          const Triangle& t = mesh.triangles[around[i]];
-          for (int k = 0; k < 3; ++k)
-            if (t[k] == v) row.push_back(t[(k + 1) % 3]), row.push_back(t[(k + 2) % 3]);
-        }
-        std::sort(row.begin(), row.end());
-        std::uint32_t kept = 0;
-        for (auto it = row.begin(); it != row.end();) {
-          auto run = it;
-          while (run != row.end() && *run == *it) ++run;
-          if (boundary_edge) boundary.push_back(run - it == 1);
-          items.push_back(*it);
-          ++kept;
-          it = run;
-        }
-        csr.offsets[v + 1] = kept;
+  // Row v starts as the other two corners of each of v's triangles, at
+  // twice v's offset among the triangle rows: filled in parallel, then
+  // sorted and deduplicated in place and compacted, all in flat arrays.
+  const std::vector<std::uint32_t>& count = triangles_of_vertex.offsets;
+  std::vector<std::uint32_t> raw(2 * std::size_t{count[n]});
+  std::vector<std::uint32_t> unique_count(n, 0);
+  std::vector<std::uint8_t> raw_boundary(boundary_edge ? raw.size() : 0, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      std::uint32_t* const first = raw.data() + 2 * std::size_t{count[v]};
+      std::uint32_t* last = first;
+      const auto around = triangles_of_vertex[v];
+      for (std::size_t i = 0; i < around.size(); ++i) {
+        if (i > 0 && around[i] == around[i - 1]) continue;  // a corner repeated: all its corners below
+        const Triangle& t = mesh.triangles[around[i]];
+        for (int k = 0; k < 3; ++k)
+          if (t[k] == v) *last++ = t[(k + 1) % 3], *last++ = t[(k + 2) % 3];
       }
+      std::sort(first, last);
+      // After sorting, a neighbour listed once shares a single triangle
+      // with v: the edge is on an open boundary.
+      std::uint32_t kept = 0;
+      for (auto* it = first; it != last;) {
+        auto* run = it;
+        while (run != last && *run == *it) ++run;
+        if (boundary_edge) raw_boundary[2 * std::size_t{count[v]} + kept] = run - it == 1;
+        first[kept++] = *it;
+        it = run;
+      }
+      unique_count[v] = kept;
     }
   });
-  for (std::size_t v = 0; v < n; ++v) csr.offsets[v + 1] += csr.offsets[v];
+  Csr csr;
+  csr.offsets.resize(n + 1);
+  csr.offsets[0] = 0;
+  for (std::size_t v = 0; v < n; ++v) csr.offsets[v + 1] = csr.offsets[v] + unique_count[v];
   csr.items.resize(csr.offsets[n]);
   if (boundary_edge) boundary_edge->resize(csr.items.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
-    for (std::size_t b = range.begin(); b != range.end(); ++b) {
-      const std::uint32_t at = csr.offsets[b * block];
-      std::copy(block_items[b].begin(), block_items[b].end(), csr.items.begin() + at);
-      if (boundary_edge) std::copy(block_boundary[b].begin(), block_boundary[b].end(), boundary_edge->begin() + at);
-      block_items[b] = {};
-      block_boundary[b] = {};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      std::copy_n(raw.data() + 2 * std::size_t{count[v]}, unique_count[v], csr.items.data() + csr.offsets[v]);
+      if (boundary_edge)
+        std::copy_n(raw_boundary.data() + 2 * std::size_t{count[v]}, unique_count[v],
+                    boundary_edge->data() + csr.offsets[v]);
     }
   });
   return csr;
