@@ -104,10 +104,11 @@ std::uint32_t nearest_region(const Mesh& mesh, const Csr& neighbours, const std:
 /// that saw a region of an earlier block that has since changed are done
 /// again, with whatever that changes after them in their own block.
 /// Seeds and vertices no triangle uses keep their region.
+/// `old` is scratch space for the regions before the pass.
 void nearest_seed_pass(const Mesh& mesh, const Csr& neighbours, const std::vector<std::uint32_t>& representative,
-                       std::vector<std::uint32_t>& cluster) {
+                       std::vector<std::uint32_t>& cluster, std::vector<std::uint32_t>& old) {
   const std::size_t n = cluster.size();
-  const std::vector<std::uint32_t> old = cluster;
+  old.assign(cluster.begin(), cluster.end());
   const auto moves = [&](std::uint32_t v) { return old[v] != no_cluster && representative[old[v]] != v; };
   // One block on one thread: the sequential loop itself.
   const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
@@ -268,7 +269,8 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // vertex to the region, among its own and its neighbours', whose seed is
   // nearest in space, so that regions become compact and their borders
   // straight (what makes their dual a clean triangulation).
-  for (int pass = 0; pass < 3; ++pass) nearest_seed_pass(mesh, neighbours, out.representative, out.cluster);
+  // The queue, which held every vertex, lends its memory to the passes.
+  for (int pass = 0; pass < 3; ++pass) nearest_seed_pass(mesh, neighbours, out.representative, out.cluster, queue);
 
   out.mesh.positions.resize(out.representative.size());
   for (std::size_t c = 0; c < out.representative.size(); ++c)
