@@ -143,47 +143,71 @@ std::size_t orient_consistently(Mesh& mesh, const Csr& around) {
       }
     }
   });
+  // Breadth first from each piece's first triangle, on one thread: which
+  // triangles turn relative to the seed, and the pieces as runs of the
+  // queue (whether closed: no open-boundary edge).
   std::vector<std::uint8_t> flip(count, 0), reached(count, 0);
   std::vector<std::uint32_t> queue;
   queue.reserve(count);
-  std::size_t flipped = 0;
+  std::vector<std::size_t> first;  // per piece, where it starts in the queue
+  std::vector<std::uint8_t> closed;
   for (std::size_t seed = 0; seed < count; ++seed) {
     if (reached[seed]) continue;
-    const std::size_t first = queue.size();
+    first.push_back(queue.size());
+    closed.push_back(1);
     queue.push_back(static_cast<std::uint32_t>(seed));
     reached[seed] = 1;
-    bool closed = true;
-    double volume = 0;  // six times the signed volume, about the seed's first corner
-    const Eigen::Vector3d base = mesh.positions[mesh.triangles[seed][0]].cast<double>();
-    for (std::size_t i = first; i < queue.size(); ++i) {
+    for (std::size_t i = first.back(); i < queue.size(); ++i) {
       const std::uint32_t t = queue[i];
       const Triangle& corners = mesh.triangles[t];
-      const auto at = [&](int k) { return Eigen::Vector3d(mesh.positions[corners[k]].cast<double>() - base); };
-      const double signed_volume = at(0).dot(at(1).cross(at(2)));
-      volume += flip[t] ? -signed_volume : signed_volume;
       for (int k = 0; k < 3; ++k) {
         // t as stored runs a→b; the neighbour u agrees with t as oriented
         // when, as oriented, it runs the other way.
         const std::uint32_t u = across[3 * t + k];
-        if (u == none) closed = false;
+        if (u == none) closed.back() = 0;
         if (u >= several || reached[u]) continue;
         reached[u] = 1;
         flip[u] = runs_from_to(mesh.triangles[u], corners[k], corners[(k + 1) % 3]) != flip[t];
         queue.push_back(u);
       }
     }
-    // The piece is queue[first, end): turn it all over when it faces inward.
+  }
+  first.push_back(queue.size());
+  reached = {};
+  // Six times the signed volume of each triangle about its piece's seed's
+  // first corner, in parallel; added below in queue order, as the search
+  // met them.
+  std::vector<double> signed_volume(queue.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queue.size(), 4096), [&](const auto& range) {
+    std::size_t piece = static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), range.begin()) - first.begin()) - 1;
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      while (i >= first[piece + 1]) ++piece;
+      const Eigen::Vector3d base = mesh.positions[mesh.triangles[queue[first[piece]]][0]].cast<double>();
+      const Triangle& corners = mesh.triangles[queue[i]];
+      const auto at = [&](int k) { return Eigen::Vector3d(mesh.positions[corners[k]].cast<double>() - base); };
+      signed_volume[i] = at(0).dot(at(1).cross(at(2)));
+    }
+  });
+  std::size_t flipped = 0;
+  for (std::size_t piece = 0; piece + 1 < first.size(); ++piece) {
+    double volume = 0;
     std::size_t turned = 0;
-    for (std::size_t i = first; i < queue.size(); ++i) turned += flip[queue[i]];
-    const std::size_t size = queue.size() - first;
-    if (closed ? volume < 0 : 2 * turned > size) {
-      for (std::size_t i = first; i < queue.size(); ++i) flip[queue[i]] ^= 1;
+    for (std::size_t i = first[piece]; i < first[piece + 1]; ++i) {
+      volume += flip[queue[i]] ? -signed_volume[i] : signed_volume[i];
+      turned += flip[queue[i]];
+    }
+    // Turn the piece all over when it faces inward.
+    const std::size_t size = first[piece + 1] - first[piece];
+    if (closed[piece] ? volume < 0 : 2 * turned > size) {
+      for (std::size_t i = first[piece]; i < first[piece + 1]; ++i) flip[queue[i]] ^= 1;
       turned = size - turned;
     }
     flipped += turned;
   }
-  for (std::size_t t = 0; t < count; ++t)
-    if (flip[t]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t)
+      if (flip[t]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  });
   return flipped;
 }
 
