@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 namespace sherd {
 namespace {
@@ -94,7 +95,7 @@ std::size_t orient_consistently(Mesh& mesh, const Csr& around) {
   // settled by comparisons in a small buffer. Rows are independent and
   // each (t, k) is written by one: they run in parallel.
   constexpr std::uint32_t several = none - 1;
-  std::vector<std::uint32_t> across(3 * count);
+  const auto across = std::make_unique_for_overwrite<std::uint32_t[]>(3 * count);  // every entry written below
   // Edge k of t, over the whole triangles around its first corner: for
   // rows with a triangle that has a corner twice, or with very many.
   const auto across_edge = [&](std::uint32_t t, int k, std::span<const std::uint32_t> row) {
@@ -177,7 +178,7 @@ std::size_t orient_consistently(Mesh& mesh, const Csr& around) {
   // Six times the signed volume of each triangle about its piece's seed's
   // first corner, in parallel; added below in queue order, as the search
   // met them.
-  std::vector<double> signed_volume(queue.size());
+  const auto signed_volume = std::make_unique_for_overwrite<double[]>(queue.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queue.size(), 4096), [&](const auto& range) {
     std::size_t piece = static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), range.begin()) - first.begin()) - 1;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {

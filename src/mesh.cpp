@@ -5,6 +5,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 
 namespace sherd {
@@ -18,13 +19,15 @@ Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vec
   // Row v starts as the other two corners of each of v's triangles, at
   // twice v's offset among the triangle rows: filled in parallel, then
   // sorted and deduplicated in place and compacted, all in flat arrays.
+  // (The raw rows are scratch, written before they are read: left
+  // uninitialised, not zeroed first.)
   const std::vector<std::uint32_t>& count = triangles_of_vertex.offsets;
-  std::vector<std::uint32_t> raw(2 * std::size_t{count[n]});
+  const auto raw = std::make_unique_for_overwrite<std::uint32_t[]>(2 * std::size_t{count[n]});
   std::vector<std::uint32_t> unique_count(n, 0);
-  std::vector<std::uint8_t> raw_boundary(boundary_edge ? raw.size() : 0, 0);
+  const auto raw_boundary = std::make_unique_for_overwrite<std::uint8_t[]>(boundary_edge ? 2 * std::size_t{count[n]} : 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      std::uint32_t* const first = raw.data() + 2 * std::size_t{count[v]};
+      std::uint32_t* const first = raw.get() + 2 * std::size_t{count[v]};
       std::uint32_t* last = first;
       const auto around = triangles_of_vertex[v];
       for (std::size_t i = 0; i < around.size(); ++i) {
@@ -55,9 +58,9 @@ Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vec
   if (boundary_edge) boundary_edge->resize(csr.items.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      std::copy_n(raw.data() + 2 * std::size_t{count[v]}, unique_count[v], csr.items.data() + csr.offsets[v]);
+      std::copy_n(raw.get() + 2 * std::size_t{count[v]}, unique_count[v], csr.items.data() + csr.offsets[v]);
       if (boundary_edge)
-        std::copy_n(raw_boundary.data() + 2 * std::size_t{count[v]}, unique_count[v],
+        std::copy_n(raw_boundary.get() + 2 * std::size_t{count[v]}, unique_count[v],
                     boundary_edge->data() + csr.offsets[v]);
     }
   });
