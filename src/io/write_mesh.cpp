@@ -88,27 +88,32 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
 
     // Interleave into one buffer per block of vertices: one write call per
     // block instead of one per value.
+    // A block is filled a column at a time (positions, then each property
+    // at its offset in the record), so the property's type is looked up
+    // once per block rather than once per value.
     constexpr std::size_t block = 1 << 14;
     std::vector<char> buffer(block * stride);
     for (std::size_t first = 0; first < n; first += block) {
       const std::size_t count = std::min(block, n - first);
-      char* cursor = buffer.data();
-      for (std::size_t i = first; i < first + count; ++i) {
+      char* record = buffer.data();
+      for (std::size_t i = first; i < first + count; ++i, record += stride) {
         if (as_double) {
-          std::memcpy(cursor, double_positions[i].data(), position_bytes);
+          std::memcpy(record, double_positions[i].data(), position_bytes);
         } else {
           const Vec3 p = absolute(mesh, i);
-          std::memcpy(cursor, p.data(), position_bytes);
-        }
-        cursor += position_bytes;
-        for (const auto& property : properties) {
-          std::visit([&](auto values) {
-            std::memcpy(cursor, &values[i], sizeof values[i]);
-            cursor += sizeof values[i];
-          }, property.values);
+          std::memcpy(record, p.data(), position_bytes);
         }
       }
-      out.write(buffer.data(), cursor - buffer.data());
+      std::size_t offset = position_bytes;
+      for (const auto& property : properties) {
+        std::visit([&](auto values) {
+          char* cursor = buffer.data() + offset;
+          for (std::size_t i = first; i < first + count; ++i, cursor += stride)
+            std::memcpy(cursor, &values[i], sizeof values[i]);
+          offset += sizeof values[0];
+        }, property.values);
+      }
+      out.write(buffer.data(), static_cast<std::streamsize>(count * stride));
     }
     constexpr std::size_t face_bytes = 1 + 3 * sizeof(std::int32_t);
     buffer.resize(block * face_bytes);
