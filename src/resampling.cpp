@@ -46,15 +46,15 @@ std::uint32_t cluster_vertices(const Mesh& mesh, const Csr& neighbours, double c
 /// The region, among v's own and its neighbours', whose seed is nearest to
 /// v in space; region_of(u) is the region v sees at u.
 template <class RegionOf>
-std::uint32_t nearest_region(const Mesh& mesh, const Csr& neighbours, const std::vector<std::uint32_t>& representative,
+std::uint32_t nearest_region(const Mesh& mesh, const Csr& neighbours, std::span<const Vec3> seed_position,
                              std::uint32_t v, std::uint32_t own, RegionOf&& region_of) {
   const Vec3& p = mesh.positions[v];
   std::uint32_t best = own;
-  float best_distance = (mesh.positions[representative[best]] - p).squaredNorm();
+  float best_distance = (seed_position[best] - p).squaredNorm();
   for (std::uint32_t u : neighbours[v]) {
     const std::uint32_t c = region_of(u);
     if (c == best) continue;
-    const float d = (mesh.positions[representative[c]] - p).squaredNorm();
+    const float d = (seed_position[c] - p).squaredNorm();
     if (d < best_distance) best_distance = d, best = c;
   }
   return best;
@@ -70,8 +70,11 @@ std::uint32_t nearest_region(const Mesh& mesh, const Csr& neighbours, const std:
 /// again, with whatever that changes after them in their own block.
 /// Seeds and vertices no triangle uses keep their region.
 /// `old` is scratch space for the regions before the pass.
+/// `seed_position[c]` is the position of region c's seed `representative[c]`
+/// (a small array that stays in cache).
 void nearest_seed_pass(const Mesh& mesh, const Csr& neighbours, const std::vector<std::uint32_t>& representative,
-                       std::vector<std::uint32_t>& cluster, std::vector<std::uint32_t>& old) {
+                       std::span<const Vec3> seed_position, std::vector<std::uint32_t>& cluster,
+                       std::vector<std::uint32_t>& old) {
   const std::size_t n = cluster.size();
   old.assign(cluster.begin(), cluster.end());
   const auto moves = [&](std::uint32_t v) { return old[v] != no_cluster && representative[old[v]] != v; };
@@ -86,7 +89,7 @@ void nearest_seed_pass(const Mesh& mesh, const Csr& neighbours, const std::vecto
       const std::uint32_t first = start(b), last = start(b + 1);
       for (std::uint32_t v = first; v < last; ++v) {
         if (!moves(v)) continue;
-        const std::uint32_t best = nearest_region(mesh, neighbours, representative, v, old[v], [&](std::uint32_t u) {
+        const std::uint32_t best = nearest_region(mesh, neighbours, seed_position, v, old[v], [&](std::uint32_t u) {
           return u >= first && u < last ? cluster[u] : old[u];
         });
         if (best != old[v]) cluster[v] = best, changed[b].push_back(v);
@@ -115,7 +118,7 @@ void nearest_seed_pass(const Mesh& mesh, const Csr& neighbours, const std::vecto
       again.pop();
       if (v == previous || !moves(v)) continue;
       previous = v;
-      const std::uint32_t best = nearest_region(mesh, neighbours, representative, v, old[v],
+      const std::uint32_t best = nearest_region(mesh, neighbours, seed_position, v, old[v],
                                                 [&](std::uint32_t u) { return u < v ? cluster[u] : old[u]; });
       if (best == cluster[v]) continue;
       cluster[v] = best;
@@ -235,11 +238,12 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // nearest in space, so that regions become compact and their borders
   // straight (what makes their dual a clean triangulation).
   // The queue, which held every vertex, lends its memory to the passes.
-  for (int pass = 0; pass < 3; ++pass) nearest_seed_pass(mesh, neighbours, out.representative, out.cluster, queue);
-
   out.mesh.positions.resize(out.representative.size());
   for (std::size_t c = 0; c < out.representative.size(); ++c)
     out.mesh.positions[c] = mesh.positions[out.representative[c]];
+  for (int pass = 0; pass < 3; ++pass)
+    nearest_seed_pass(mesh, neighbours, out.representative, out.mesh.positions, out.cluster, queue);
+
   // Triangles across three regions, each once: rotated so that the
   // smallest corner comes first (the orientation kept), sorted, unique.
   // Found in parallel, a block of input triangles each; the sort makes the
