@@ -1,6 +1,7 @@
 // `sherd segment --render --html` end to end: the files per fragment, and
 // for several inputs the index, failures first, each fragment linking to
 // its page with its thumbnail.
+#include "sherd/report/write_html.h"
 #include "sherd/io/write_mesh.h"
 #include "shapes.h"
 
@@ -24,6 +25,7 @@ std::string read(const fs::path& path) {
 }
 
 TEST(RenderCli, BatchWritesSheetsPagesThumbnailsAndAnIndexWithFailuresFirst) {
+  if (!html_viewer_available()) GTEST_SKIP() << "built without the 3D viewer (SHERD_VIEWER=OFF): no --html";
   const fs::path dir = fs::temp_directory_path() / "sherd_render_cli_test";
   fs::remove_all(dir);
   fs::create_directories(dir / "in");
