@@ -5,8 +5,6 @@
 #include "sherd/normals.h"
 #include "sherd/seed_order.h"
 
-#include "connected_sets.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -89,12 +87,23 @@ void add_timings(StageTimings& total, const StageTimings& more) {
 /// a vertex no triangle uses), numbered by smallest vertex; returns the
 /// number of pieces.
 std::int32_t connected_pieces(const Csr& neighbours, std::vector<std::int32_t>& piece) {
-  std::vector<std::uint32_t> set;
-  const std::uint32_t count = detail::connected_sets(neighbours, [](std::uint32_t, std::uint32_t) { return true; }, set);
-  piece.resize(set.size());
-  std::transform(set.begin(), set.end(), piece.begin(),
-                 [](std::uint32_t s) { return s == detail::no_set ? -1 : static_cast<std::int32_t>(s); });
-  return static_cast<std::int32_t>(count);
+  const std::size_t n = neighbours.rows();
+  piece.assign(n, -1);
+  std::vector<std::uint32_t> stack;
+  std::int32_t count = 0;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (piece[s] >= 0 || neighbours.degree(s) == 0) continue;
+    piece[s] = count;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      for (std::uint32_t u : neighbours[v])
+        if (piece[u] < 0) piece[u] = count, stack.push_back(u);
+    }
+    ++count;
+  }
+  return count;
 }
 
 void require(bool ok, const char* what) {
@@ -330,11 +339,9 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
   });
   std::vector<std::int32_t> piece_of_vertex;
   const std::int32_t piece_count = connected_pieces(p.neighbours, piece_of_vertex);
-  // (The only piece takes every vertex below: no need to list them.)
   std::vector<std::vector<std::uint32_t>> members(piece_count);
-  if (piece_count > 1)
-    for (std::uint32_t v = 0; v < piece_of_vertex.size(); ++v)
-      if (piece_of_vertex[v] >= 0) members[piece_of_vertex[v]].push_back(v);
+  for (std::uint32_t v = 0; v < piece_of_vertex.size(); ++v)
+    if (piece_of_vertex[v] >= 0) members[piece_of_vertex[v]].push_back(v);
   std::stable_sort(members.begin(), members.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   for (auto& vertices : members) {
     if (piece_count > 1 && vertices.size() < min_piece_vertices) {
