@@ -5,39 +5,45 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 
 namespace sherd {
 
 Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge) {
+  return vertex_neighbours(mesh, vertex_triangles(mesh), boundary_edge);
+}
+
+Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vector<std::uint8_t>* boundary_edge) {
   const std::size_t n = mesh.vertex_count();
-  // Every triangle offers each corner its two other corners; rows are then
+  // Row v starts as the other two corners of each of v's triangles, at
+  // twice v's offset among the triangle rows: filled in parallel, then
   // sorted and deduplicated in place and compacted, all in flat arrays.
-  std::vector<std::uint32_t> count(n + 1, 0);
-  for (const Triangle& t : mesh.triangles)
-    for (std::uint32_t c : t) count[c + 1] += 2;
-  for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
-  std::vector<std::uint32_t> raw(count[n]);
-  std::vector<std::uint32_t> cursor(count.begin(), count.end() - 1);
-  for (const Triangle& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      raw[cursor[t[k]]++] = t[(k + 1) % 3];
-      raw[cursor[t[k]]++] = t[(k + 2) % 3];
-    }
-  // After sorting a row, a neighbour listed once shares a single triangle
-  // with v: the edge is on an open boundary.
+  // (The raw rows are scratch, written before they are read: left
+  // uninitialised, not zeroed first.)
+  const std::vector<std::uint32_t>& count = triangles_of_vertex.offsets;
+  const auto raw = std::make_unique_for_overwrite<std::uint32_t[]>(2 * std::size_t{count[n]});
   std::vector<std::uint32_t> unique_count(n, 0);
-  std::vector<std::uint8_t> raw_boundary(boundary_edge ? raw.size() : 0, 0);
+  const auto raw_boundary = std::make_unique_for_overwrite<std::uint8_t[]>(boundary_edge ? 2 * std::size_t{count[n]} : 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      auto* first = raw.data() + count[v];
-      auto* last = raw.data() + count[v + 1];
+      std::uint32_t* const first = raw.get() + 2 * std::size_t{count[v]};
+      std::uint32_t* last = first;
+      const auto around = triangles_of_vertex[v];
+      for (std::size_t i = 0; i < around.size(); ++i) {
+        if (i > 0 && around[i] == around[i - 1]) continue;  // a corner repeated: all its corners below
+        const Triangle& t = mesh.triangles[around[i]];
+        for (int k = 0; k < 3; ++k)
+          if (t[k] == v) *last++ = t[(k + 1) % 3], *last++ = t[(k + 2) % 3];
+      }
       std::sort(first, last);
+      // After sorting, a neighbour listed once shares a single triangle
+      // with v: the edge is on an open boundary.
       std::uint32_t kept = 0;
       for (auto* it = first; it != last;) {
         auto* run = it;
         while (run != last && *run == *it) ++run;
-        if (boundary_edge) raw_boundary[count[v] + kept] = run - it == 1;
+        if (boundary_edge) raw_boundary[2 * std::size_t{count[v]} + kept] = run - it == 1;
         first[kept++] = *it;
         it = run;
       }
@@ -52,9 +58,10 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge
   if (boundary_edge) boundary_edge->resize(csr.items.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      std::copy_n(raw.data() + count[v], unique_count[v], csr.items.data() + csr.offsets[v]);
+      std::copy_n(raw.get() + 2 * std::size_t{count[v]}, unique_count[v], csr.items.data() + csr.offsets[v]);
       if (boundary_edge)
-        std::copy_n(raw_boundary.data() + count[v], unique_count[v], boundary_edge->data() + csr.offsets[v]);
+        std::copy_n(raw_boundary.get() + 2 * std::size_t{count[v]}, unique_count[v],
+                    boundary_edge->data() + csr.offsets[v]);
     }
   });
   return csr;
