@@ -31,8 +31,8 @@ wall, rss = float(sys.argv[2]), int(sys.argv[3]) * 1024
 ms = lambda *k: f"{1000 * sum(t.get(x, 0) for x in k):.0f} ms"
 print(f"| {n:,} | {ms('read')} | {ms('vertex_order')} | {ms('repair')} | {ms('adjacency')} | {ms('resampling')} | "
       f"{ms('smoothing', 'normals', 'seed_order', 'roughness')} | "
-      f"{ms('region_growing', 'noise_faces', 'thin_faces', 'threshold', 'face_types', 'rough_patches', 'edge_strips', 'merging', 'seams')} | "
-      f"{ms('carry_back')} | {ms('edges')} | {ms('write')} | {wall:.2f} s | "
+      f"{ms('region_growing', 'noise_faces', 'thin_faces', 'threshold', 'face_types', 'rough_patches', 'seams', 'merging')} | "
+      f"{ms('carry_back', 'seam_votes')} | {ms('edges')} | {ms('write')} | {wall:.2f} s | "
       f"{rss / 2**20:.0f} MiB | {rss / n:.0f} |")
 PY
 done
