@@ -43,16 +43,7 @@ void compact_labels(FaceLabels& labels, std::vector<std::uint8_t>& per_face) {
 }
 
 Csr face_vertices(const FaceLabels& labels) {
-  Csr csr;
-  csr.offsets.assign(static_cast<std::size_t>(labels.count) + 1, 0);
-  for (std::int32_t f : labels.face_of_vertex)
-    if (f >= 0) ++csr.offsets[f + 1];
-  for (std::int32_t f = 0; f < labels.count; ++f) csr.offsets[f + 1] += csr.offsets[f];
-  csr.items.resize(csr.offsets.back());
-  std::vector<std::uint32_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
-  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v)
-    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) csr.items[cursor[f]++] = v;
-  return csr;
+  return group_into_rows(std::span<const std::int32_t>(labels.face_of_vertex), static_cast<std::size_t>(labels.count));
 }
 
 std::vector<Vec3> face_normals(const FaceLabels& labels, std::span<const Vec3> vertex_normals) {

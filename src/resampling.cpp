@@ -205,31 +205,26 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
     // Each cluster's members in vertex order, so that its sums and its
     // nearest member come out as a scan over the vertices gives them,
     // with the clusters in parallel.
-    std::vector<std::uint32_t> first(count + std::size_t{1}, 0);
-    for (std::uint32_t c : cell_cluster)
-      if (c != no_cluster) ++first[c + 1];
-    std::vector<std::uint32_t> members(count, 0);
-    for (std::uint32_t c = 0; c < count; ++c) members[c] = first[c + 1], first[c + 1] += first[c];
-    std::vector<std::uint32_t> member(first[count]), cursor(first.begin(), first.end() - 1);
-    for (std::uint32_t v = 0; v < n; ++v)
-      if (cell_cluster[v] != no_cluster) member[cursor[cell_cluster[v]]++] = v;
-    cursor = {};
+    const Csr member = group_into_rows(std::span<const std::uint32_t>(cell_cluster), count);
     std::vector<Eigen::Vector3d> mean(count, Eigen::Vector3d::Zero());
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 4096), [&](const auto& range) {
       for (std::uint32_t c = range.begin(); c != range.end(); ++c)
-        for (std::uint32_t i = first[c]; i < first[c + 1]; ++i) mean[c] += mesh.positions[member[i]].cast<double>();
+        for (std::uint32_t v : member[c]) mean[c] += mesh.positions[v].cast<double>();
     });
     double sum = 0, sum_squares = 0;
-    for (std::uint32_t m : members) sum += m, sum_squares += static_cast<double>(m) * m;
+    for (std::uint32_t c = 0; c < count; ++c) {
+      const double m = member.degree(c);
+      sum += m, sum_squares += m * m;
+    }
     const double small = 0.25 * sum_squares / std::max(sum, 1.0);
     seed.assign(count, no_cluster);
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 4096), [&](const auto& range) {
       for (std::uint32_t c = range.begin(); c != range.end(); ++c) {
-        if (members[c] < small) continue;
+        const std::uint32_t members = member.degree(c);
+        if (members < small) continue;
         double nearest = std::numeric_limits<double>::max();
-        for (std::uint32_t i = first[c]; i < first[c + 1]; ++i) {
-          const std::uint32_t v = member[i];
-          const double d = (mesh.positions[v].cast<double>() - mean[c] / members[c]).squaredNorm();
+        for (std::uint32_t v : member[c]) {
+          const double d = (mesh.positions[v].cast<double>() - mean[c] / members).squaredNorm();
           if (d < nearest) nearest = d, seed[c] = v;
         }
       }
