@@ -110,15 +110,21 @@ void require(bool ok, const char* what) {
   if (!ok) throw InvalidParams(what);
 }
 
-/// Faces holding under 1% of the vertices each.
-std::size_t tiny_faces(const FaceLabels& labels) {
+/// Vertices of every face.
+std::vector<std::size_t> face_sizes(const FaceLabels& labels) {
   std::vector<std::size_t> size(labels.count, 0);
-  std::size_t used = 0;
   for (std::int32_t f : labels.face_of_vertex)
-    if (f >= 0) ++size[f], ++used;
-  return static_cast<std::size_t>(
-      std::count_if(size.begin(), size.end(), [&](std::size_t s) { return 100 * s < used; }));
+    if (f >= 0) ++size[f];
+  return size;
 }
+
+/// Little fracture, in small faces only: under this share of the vertices
+/// in all, none over `small_fracture_face`. Where a break reads as smooth
+/// as the surface, what stays rough is the rounding of edges and noise
+/// spots (bench/README.md, "Smooth breaks": 8 of the 10 such failures of
+/// the sweep, none of 210 correct fragments; thin pots' breaks are 6–18 %
+/// of the vertices, the largest piece at least 2.1 %).
+constexpr double little_fracture = 0.05, small_fracture_face = 0.02;
 
 /// Maps a result computed on the repaired mesh back to the mesh it was
 /// repaired from: every vertex gets the labels, roughness and edge flag of
@@ -171,6 +177,11 @@ void validate(const SegmentParams& p) {
                     "automatic threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
   require_threshold(p.fit_threshold, "the fit threshold must be positive",
                     "automatic fit threshold bounds must satisfy 0 < floor, 0 < minimum <= maximum");
+  require(p.roughness_scale.max_factor >= 1 && p.roughness_scale.max_factor <= 4,
+          "the ball radius max factor must be in [1, 4]");
+  require(p.roughness_scale.switch_share > 0 && p.roughness_scale.switch_share <= 1,
+          "the scale switch share must be in (0, 1]");
+  require(p.roughness_scale.sample_every >= 1, "the scale check's sample spacing must be at least 1");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
   require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
   require(p.seams.strip_width >= 0 && p.seams.strip_width <= 255, "edge strip width must be in 0..255");
@@ -249,17 +260,53 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
     const FaceRoughness faces = face_roughness(grown, interior, roughness);
     return choose_rough_threshold(faces.median, bounds, faces.vertices);
   };
-  r.threshold = timed(t, "threshold", [&] {
-    if (params.roughness.fit_residual) r.fit_threshold = threshold_of(p.fit_residual, params.fit_threshold);
-    return threshold_of(p.roughness, params.threshold);
+  // The roughness at the prepared ball, or at the larger one the scale
+  // check chooses (then computed here, for this analysis only).
+  std::vector<float> rescaled_roughness, rescaled_fit_residual;
+  const std::vector<float>* roughness = &p.roughness;
+  const std::vector<float>* fit_residual = &p.fit_residual;
+  // ϖ (and ϖ_fit), then the face types judged by the fit residual and
+  // ϖ_fit when there is one.
+  const auto judge_faces = [&] {
+    r.threshold = timed(t, "threshold", [&] {
+      if (params.roughness.fit_residual) r.fit_threshold = threshold_of(*fit_residual, params.fit_threshold);
+      return threshold_of(*roughness, params.threshold);
+    });
+    const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
+    return timed(t, "face_types", [&] {
+      return classify_faces(grown, interior, rough_points(r.fit_threshold ? *fit_residual : *roughness, judged.value),
+                            params.face_types.tau);
+    });
+  };
+  auto types = judge_faces();
+  r.scale = timed(t, "roughness_scale", [&] {
+    return choose_roughness_scale({.positions = p.smoothed,
+                                   .normals = p.normals,
+                                   .bending = p.bending,
+                                   .neighbours = p.neighbours,
+                                   .mean_edge = p.mean_edge,
+                                   .faces = grown,
+                                   .interior = interior,
+                                   .fracture = types,
+                                   .roughness = p.roughness_params,
+                                   .threshold = params.roughness.fit_residual ? params.fit_threshold : params.threshold,
+                                   .tau = params.face_types.tau},
+                                  params.roughness_scale);
   });
-  std::vector<std::uint8_t> rough = rough_points(p.roughness, r.threshold.value);
-  // What the faces are judged by: the fit residual and ϖ_fit when there is one.
+  if (r.scale.ball_radius != p.roughness_params.ball_radius) {
+    timed(t, "roughness", [&] {
+      RoughnessParams larger = p.roughness_params;
+      larger.ball_radius = r.scale.ball_radius;
+      rescaled_roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, larger, p.normals,
+                                               larger.fit_residual ? &rescaled_fit_residual : nullptr);
+    });
+    roughness = &rescaled_roughness;
+    fit_residual = &rescaled_fit_residual;
+    types = judge_faces();
+  }
+  std::vector<std::uint8_t> rough = rough_points(*roughness, r.threshold.value);
   const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
-  const std::span<const float> judged_roughness = r.fit_threshold ? p.fit_residual : p.roughness;
-  auto types = timed(t, "face_types", [&] {
-    return classify_faces(grown, interior, rough_points(judged_roughness, judged.value), params.face_types.tau);
-  });
+  const std::span<const float> judged_roughness = r.fit_threshold ? *fit_residual : *roughness;
   // Skipped when the split is weak: the patches would be as uncertain.
   counts.rough_patches_split = timed(t, "rough_patches", [&] {
     if (judged.weak) return std::size_t{0};
@@ -282,8 +329,8 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   r.labels.count = merged.labels.count;
   r.fracture = std::move(merged.fracture);
   r.rough = to_input_order(rough, input);
-  r.roughness = to_input_order(p.roughness, input);
-  if (!p.fit_residual.empty()) r.fit_residual = to_input_order(p.fit_residual, input);
+  r.roughness = to_input_order(*roughness, input);
+  if (!fit_residual->empty()) r.fit_residual = to_input_order(*fit_residual, input);
 
   std::size_t fracture_faces = 0;
   for (auto f : r.fracture) fracture_faces += f;
@@ -298,9 +345,29 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
         "(automatic: {:.3g}); with labelled fragments, sherd calibrate fits it",
         judged.separability, weak_separability, r.fit_threshold ? "fit_residual" : "roughness",
         r.fit_threshold ? "--fit-threshold" : "--roughness-threshold", judged.value));
+  if (r.scale.ball_radius != p.roughness_params.ball_radius)
+    r.warnings.push_back(fmt::format(
+        "smooth break: at ball radius {:g} the faces read smooth, and a ball of {:g} ({:.3g} in mesh units) turns "
+        "{:.0f}% of the surface rough, so the faces are typed at {:g}; check the fracture labels "
+        "(--ball-radius-max-factor 1 keeps {:g})",
+        p.roughness_params.ball_radius, r.scale.ball_radius, r.scale.ball_radius * p.mean_edge,
+        100 * r.scale.turned_share, r.scale.ball_radius, p.roughness_params.ball_radius));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
-  const std::size_t tiny = tiny_faces(merged.labels);
+  const std::vector<std::size_t> sizes = face_sizes(merged.labels);
+  const std::size_t labelled = std::accumulate(sizes.begin(), sizes.end(), std::size_t{0});
+  std::size_t tiny = 0, fracture_vertices = 0, largest_fracture = 0;
+  for (std::int32_t f = 0; f < r.labels.count; ++f) {
+    tiny += 100 * sizes[f] < labelled;
+    if (r.fracture[f]) fracture_vertices += sizes[f], largest_fracture = std::max(largest_fracture, sizes[f]);
+  }
+  const auto share = [&](std::size_t count) { return static_cast<double>(count) / static_cast<double>(labelled); };
+  if (fracture_faces > 0 && share(fracture_vertices) < little_fracture && share(largest_fracture) < small_fracture_face)
+    r.warnings.push_back(fmt::format(
+        "little fracture found ({} small face{}, {:.1f}% of the surface): the break may read as smooth as the "
+        "surface, leaving only rounded edges and noise rough; look at the picture (--render), and with labelled "
+        "fragments of this kind, sherd calibrate fits the thresholds",
+        fracture_faces, fracture_faces == 1 ? "" : "s", 100 * share(fracture_vertices)));
   if (r.labels.count >= 10 && 2 * tiny > static_cast<std::size_t>(r.labels.count))
     r.warnings.push_back(fmt::format(
         "{} of {} faces hold under 1% of the vertices each: over-segmented, the scan may be noisier than "
@@ -448,7 +515,9 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
                        .faces = a.labels.count,
                        .fracture_faces = static_cast<std::size_t>(std::count(a.fracture.begin(), a.fracture.end(), 1)),
                        .threshold = a.threshold,
-                       .fit_threshold = a.fit_threshold};
+                       .fit_threshold = a.fit_threshold,
+                       .ball_radius = a.scale.ball_radius,
+                       .ball_radius_length = a.scale.ball_radius * piece.analysis_edge};
     if (k == 0) {
       r.threshold = a.threshold;
       r.fit_threshold = a.fit_threshold;

@@ -33,15 +33,18 @@ std::vector<float> bending_energy(std::span<const Vec3> positions, std::span<con
 
 namespace {
 
-/// Calls visit(p, ball) for every vertex p, where `ball` is the list of
+/// Calls visit(p, ball) for every vertex p (or every vertex of `centres`
+/// when it is not empty), where `ball` is the list of
 /// vertices of N_r(p): the vertices within `radius` of p connected to it
 /// through mesh edges inside the ball (docs/method.md, stage 6) or, with `connected` false,
 /// the whole Euclidean ball found from a uniform grid of cells one radius
 /// wide (the ablation). Runs in parallel; `visit` must only write data of p.
 template <class Visit>
 void for_each_ball(std::span<const Vec3> positions, const Csr& neighbours, float radius, bool connected,
-                   Visit&& visit) {
+                   std::span<const std::uint32_t> centres, Visit&& visit) {
   const std::size_t n = positions.size();
+  const std::size_t count = centres.empty() ? n : centres.size();
+  const auto centre_at = [&](std::size_t i) { return centres.empty() ? i : std::size_t{centres[i]}; };
   const float radius2 = radius * radius;
   if (connected) {
     // Per thread: a visit stamp per vertex (no clearing between balls) and
@@ -52,9 +55,10 @@ void for_each_ball(std::span<const Vec3> positions, const Csr& neighbours, float
       std::uint32_t current = 0;
     };
     tbb::enumerable_thread_specific<Scratch> scratch([n] { return Scratch{std::vector<std::uint32_t>(n, 0), {}, 0}; });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024), [&](const auto& range) {
       Scratch& s = scratch.local();
-      for (std::size_t p = range.begin(); p != range.end(); ++p) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const std::size_t p = centre_at(i);
         const std::uint32_t mark = ++s.current;
         const Vec3 centre = positions[p];
         s.queue.assign(1, static_cast<std::uint32_t>(p));
@@ -85,9 +89,10 @@ void for_each_ball(std::span<const Vec3> positions, const Csr& neighbours, float
     cells[key(c[0], c[1], c[2])].push_back(v);
   }
   tbb::enumerable_thread_specific<std::vector<std::uint32_t>> balls;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1024), [&](const auto& range) {
     std::vector<std::uint32_t>& ball = balls.local();
-    for (std::size_t p = range.begin(); p != range.end(); ++p) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const std::size_t p = centre_at(i);
       ball.clear();
       const auto c = cell_of(positions[p]);
       for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -214,11 +219,12 @@ double normal_fit_residual(std::span<const Vec3> positions, std::span<const Vec3
 
 std::vector<float> integrate_over_ball(std::span<const Vec3> positions, std::span<const float> energy,
                                        const Csr& neighbours, double mean_edge, const RoughnessParams& params,
-                                       std::span<const Vec3> normals, std::vector<float>* fit_residual) {
+                                       std::span<const Vec3> normals, std::vector<float>* fit_residual,
+                                       std::span<const std::uint32_t> centres) {
   std::vector<float> integrated(positions.size(), 0.0f);
   if (fit_residual) fit_residual->assign(positions.size(), 0.0f);
   for_each_ball(positions, neighbours, static_cast<float>(params.ball_radius * mean_edge), params.connected_ball,
-                [&](std::size_t p, std::span<const std::uint32_t> ball) {
+                centres, [&](std::size_t p, std::span<const std::uint32_t> ball) {
                   double sum = 0.0;
                   for (std::uint32_t q : ball) sum += energy[q];
                   integrated[p] = static_cast<float>(sum / static_cast<double>(ball.size()));

@@ -215,5 +215,28 @@ TEST(Roughness, FitResidualSeesRoughnessAndSharpCreases) {
   }
 }
 
+TEST(Roughness, BallsAroundChosenCentresAreTheBallsOfTheWholeMesh) {
+  // The scale check computes only some balls: those must read exactly as
+  // in the full computation, every other vertex 0.
+  std::mt19937 random(3);
+  std::vector<double> heights(21 * 21);
+  for (double& z : heights) z = 0.4 * (double(random()) / double(random.max()) - 0.5);
+  auto g = test::grid(20, 20, 1.0, [&](int i, int j) { return heights[j * 21 + i]; });
+  const auto normals = g.normals();
+  std::vector<float> energy(g.size());
+  for (std::size_t v = 0; v < energy.size(); ++v) energy[v] = float(v % 7);
+  std::vector<float> all_fit, some_fit;
+  const auto all = integrate_over_ball(g.mesh.positions, energy, g.neighbours, 1.0, {.ball_radius = 2.5}, normals, &all_fit);
+  const std::vector<std::uint32_t> centres{0, 17, g.at(10, 10), g.at(19, 3)};
+  const auto some =
+      integrate_over_ball(g.mesh.positions, energy, g.neighbours, 1.0, {.ball_radius = 2.5}, normals, &some_fit, centres);
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    const bool centre = std::find(centres.begin(), centres.end(), v) != centres.end();
+    EXPECT_EQ(some[v], centre ? all[v] : 0.0f) << v;
+    EXPECT_EQ(some_fit[v], centre ? all_fit[v] : 0.0f) << v;
+  }
+  EXPECT_GT(all_fit[g.at(10, 10)], 0.0f);
+}
+
 }  // namespace
 }  // namespace sherd

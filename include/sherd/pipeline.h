@@ -26,6 +26,7 @@
 #include "sherd/rough_threshold.h"
 #include "sherd/rough_patches.h"
 #include "sherd/roughness.h"
+#include "sherd/roughness_scale.h"
 #include "sherd/seams.h"
 #include "sherd/smoothing.h"
 #include "sherd/thin_faces.h"
@@ -53,6 +54,8 @@ struct SegmentParams {
   /// `roughness.fit_residual` is on. Bounds chosen by the quality sweep
   /// (bench/README.md); flat noisy scans sit below 1e-4, breaks near 1e-3.
   RoughThresholdParams fit_threshold{.fixed = {}, .log_floor = 1e-5, .minimum = 1.5e-4, .maximum = 0.01};
+  /// The check of the ball radius against larger ones, per analysis.
+  RoughnessScaleParams roughness_scale;
   FaceTypeParams face_types;
   RoughPatchParams patches;
   MergingParams merging;
@@ -104,6 +107,7 @@ struct FaceAnalysis {
   std::vector<float> fit_residual;         ///< per vertex, when judged by it
   RoughThreshold threshold;                ///< ϖ
   std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit, when judged by it
+  RoughnessScale scale;                    ///< the ball the roughness was judged at
   StageCounts counts;
   std::vector<std::string> warnings;
   StageTimings timings;
@@ -147,6 +151,8 @@ struct PieceReport {
   std::size_t fracture_faces = 0;
   RoughThreshold threshold;
   std::optional<RoughThreshold> fit_threshold;
+  double ball_radius = 0;                 ///< r used (scale check), in mean edge lengths h
+  double ball_radius_length = 0;          ///< r used, mesh units
 };
 
 /// Everything per vertex or per triangle is in input order; face ids are

@@ -62,10 +62,14 @@ struct RoughnessParams {
 /// inside the ball is a step and does leave a residual, but region growing
 /// cuts faces there and seams are left out of a face's share
 /// (face_types.h).
+///
+/// With `centres` given, only those vertices are computed (the others are
+/// 0): the scale check (roughness_scale.h) samples larger balls so.
 [[nodiscard]] std::vector<float> integrate_over_ball(std::span<const Vec3> positions,
                                                      std::span<const float> energy, const Csr& neighbours,
                                                      double mean_edge, const RoughnessParams& params = {},
                                                      std::span<const Vec3> normals = {},
-                                                     std::vector<float>* fit_residual = nullptr);
+                                                     std::vector<float>* fit_residual = nullptr,
+                                                     std::span<const std::uint32_t> centres = {});
 
 }  // namespace sherd

@@ -113,13 +113,17 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                {"resampled", piece.resampled},
                {"faces", piece.faces},
                {"fracture_faces", piece.fracture_faces},
-               {"roughness_threshold", piece.threshold.value}};
+               {"roughness_threshold", piece.threshold.value},
+               {"ball_radius", piece.ball_radius},
+               {"ball_radius_length", piece.ball_radius_length}};
     if (piece.fit_threshold) entry["fit_threshold"] = piece.fit_threshold->value;
     pieces.push_back(std::move(entry));
   }
   report["scale"] = {{"analysis_edge_length", r.analysis_edge},
                      {"analysis_vertices", r.pieces.empty() ? 0 : r.pieces.front().analysis_vertices},
                      {"resampled", !r.pieces.empty() && r.pieces.front().resampled},
+                     {"ball_radius", r.pieces.empty() ? 0.0 : r.pieces.front().ball_radius},
+                     {"ball_radius_length", r.pieces.empty() ? 0.0 : r.pieces.front().ball_radius_length},
                      {"pieces", std::move(pieces)}};
   report["cleaning"] = {{"format", c.cleaning.format},
                         {"file_vertices", c.cleaning.file_vertices},

@@ -27,6 +27,10 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("edge_strip_width", p.seams.strip_width,
         "strips narrower than this between an original and a fracture face dissolve into them (0: off)");
   visit("ball_radius", p.roughness.ball_radius, "r: roughness ball radius, in mean edge lengths");
+  visit("ball_radius_max_factor", p.roughness_scale.max_factor,
+        "scale check: largest ball tried, times ball_radius, in steps of a quarter (1: off, the ball as given)");
+  visit("scale_switch_share", p.roughness_scale.switch_share,
+        "scale check: share of the vertices a larger ball must turn from original to fracture to be used");
   visit("connected_ball", p.roughness.connected_ball, "roughness ball connected through the mesh (0: Euclidean)");
   visit("fit_residual", p.roughness.fit_residual,
         "judge faces by the normal-fit residual, which smooth bends pass (0: by e_kr, as the paper)");
