@@ -151,7 +151,7 @@ std::vector<std::int32_t> triangle_faces(std::span<const Triangle> triangles, co
 
 std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& neighbours, const Csr& triangles_of_vertex,
                                  std::span<const std::int32_t> triangle_face,
-                                 std::span<const std::uint8_t> fracture) {
+                                 std::span<const std::uint8_t> fracture, double min_length) {
   const auto edges = boundary_edges(mesh, triangles_of_vertex, triangle_face);
   const auto junction = junctions(mesh, triangles_of_vertex, triangle_face);
   std::vector<EdgeLine> lines;
@@ -200,7 +200,7 @@ std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& neighbours, const 
       // vertices (typical at a box corner), not a line.
       if (line.vertices.size() == 2 && junction[line.vertices[0]] && junction[line.vertices[1]]) return;
       straighten(line, mesh, neighbours);
-      lines.push_back(std::move(line));
+      if (line.length >= min_length) lines.push_back(std::move(line));
     };
     for (std::size_t i = 0; i < incidence.size(); ++i) {
       const auto [v, e] = incidence[i];

@@ -558,7 +558,11 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
   timed(r.timings, "edges", [&] {
     r.edge = edge_points(r.labels, p.neighbours);
     r.triangle_face = triangle_faces(p.mesh.triangles, r.labels);
-    r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture);
+    // Stubs under 2 h (h of the finest piece) are left out (edge_lines.h).
+    double finest = 0;
+    for (const PieceReport& piece : r.pieces)
+      finest = finest > 0 ? std::min(finest, piece.analysis_edge) : piece.analysis_edge;
+    r.lines = edge_lines(p.mesh, p.neighbours, p.triangles_of_vertex, r.triangle_face, r.fracture, 2 * finest);
     r.faces = describe_faces(p.mesh, r.labels, r.fracture, r.triangle_face, r.roughness, r.lines);
     map_to_input(r, p.repair);
     restore_input_order(r, p.order);

@@ -27,9 +27,9 @@ std::pair<std::uint32_t, std::uint32_t> ends(const EdgeLine& line) {
 }
 
 std::vector<EdgeLine> lines_of(const test::Grid& g, const FaceLabels& labels,
-                               const std::vector<std::uint8_t>& fracture) {
+                               const std::vector<std::uint8_t>& fracture, double min_length = 0) {
   return edge_lines(g.mesh, g.neighbours, g.triangles_of_vertex, triangle_faces(g.mesh.triangles, labels),
-                    fracture);
+                    fracture, min_length);
 }
 
 TEST(EdgeLines, TriangleTakesTheMajorityFace) {
@@ -104,6 +104,18 @@ TEST(EdgeLines, ThreeFacesGiveThreeLinesEndingAtTheJunction) {
     EXPECT_NEAR(line.length, lengths[k], 1e-5) << "line " << k;
     EXPECT_EQ(ends(line), ends(g.at(4, 3), far_ends[k])) << "line " << k;
   }
+}
+
+TEST(EdgeLines, LinesShorterThanTheMinimumAreLeftOut) {
+  // The three lines of the junction above measure 2 + √2, 5 and 3 + √2:
+  // a minimum of 4 keeps the 0|2 and 1|2 lines, one of 5.5 none.
+  const auto g = test::grid(8, 8);
+  const FaceLabels labels = g.labels([](int i, int j) { return i <= 3 ? 0 : j <= 3 ? 1 : 2; });
+  const auto kept = lines_of(g, labels, {0, 0, 0}, 4.0);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(std::pair(kept[0].face_a, kept[0].face_b), std::pair(0, 2));
+  EXPECT_EQ(std::pair(kept[1].face_a, kept[1].face_b), std::pair(1, 2));
+  EXPECT_TRUE(lines_of(g, labels, {0, 0, 0}, 5.5).empty());
 }
 
 TEST(EdgeLines, IslandFaceGivesOneClosedLine) {

@@ -38,9 +38,13 @@ struct EdgeLine {
                                                        const FaceLabels& labels);
 
 /// The polylines between faces, ordered by (face_a, face_b, first vertex).
+/// Lines shorter than `min_length` (mesh units) are left out: where faces
+/// carried back from the analysis mesh meet at a junction or a notch, the
+/// seams break into stubs of a vertex or two that measure nothing (the
+/// pipeline passes 2 h, two analysis edge lengths).
 [[nodiscard]] std::vector<EdgeLine> edge_lines(const Mesh& mesh, const Csr& neighbours,
                                                const Csr& triangles_of_vertex,
                                                std::span<const std::int32_t> triangle_face,
-                                               std::span<const std::uint8_t> fracture);
+                                               std::span<const std::uint8_t> fracture, double min_length = 0);
 
 }  // namespace sherd
