@@ -347,9 +347,9 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
         r.fit_threshold ? "--fit-threshold" : "--roughness-threshold", judged.value));
   if (r.scale.ball_radius != p.roughness_params.ball_radius)
     r.warnings.push_back(fmt::format(
-        "smooth break: at ball radius {:g} the faces read smooth, and a ball of {:g} ({:.3g} in mesh units) turns "
-        "{:.0f}% of the surface rough, so the faces are typed at {:g}; check the fracture labels "
-        "(--ball-radius-max-factor 1 keeps {:g})",
+        "smooth break: with the roughness ball of radius {:g} edge lengths the faces read smooth, and one of {:g} "
+        "({:.3g} in mesh units) turns {:.0f}% of the surface rough, so the faces are typed at {:g}; check the "
+        "fracture labels (--ball-radius-max-factor 1 keeps {:g})",
         p.roughness_params.ball_radius, r.scale.ball_radius, r.scale.ball_radius * p.mean_edge,
         100 * r.scale.turned_share, r.scale.ball_radius, p.roughness_params.ball_radius));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");

@@ -36,6 +36,9 @@ RoughnessScale choose_roughness_scale(const ScaleCheckInput& in, const Roughness
   std::size_t labelled = 0;
   for (std::int32_t f : in.faces.face_of_vertex)
     if (f >= 0) ++size[f], ++labelled;
+  std::size_t fracture = 0;
+  for (std::int32_t f = 0; f < in.faces.count; ++f) fracture += in.fracture[f] ? size[f] : 0;
+  if (static_cast<double>(fracture) >= params.found_fracture_share * static_cast<double>(labelled)) return chosen;
   // Share of the vertices that a ball of `radius` turns to fracture.
   const auto turned_at = [&](double radius) {
     RoughnessParams larger = in.roughness;

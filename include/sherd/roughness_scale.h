@@ -4,15 +4,20 @@
 // The ball radius r is a length of the analysis mesh (2 h by default), and
 // a break whose relief is gentler than the generator's reads smooth at
 // that scale: the faces are found, but the break is typed original with
-// the surface it cuts. A break's relief grows with the scale it is looked
-// at (its bumps have bumps), a smooth surface's noise does not. So the
-// faces' types are judged again with larger balls, r·1.25 and r·1.5: where
-// a larger ball turns a large share of the surface — 30 % of the vertices
-// by default — from original to fracture, the break had relief that the
-// smaller ball missed, and the smallest such ball is used for the whole
-// analysis. Otherwise r stands. On fragments with the generator's breaks,
-// the larger balls turn at most 8 % of a fragment (100 fragments, seed
-// 101), on the real scans at most 5 %; on smoother breaks 21–76 %
+// the surface it cuts, and little of the fragment is left fracture. A larger
+// ball sees more of a break's relief. So where the faces typed at r leave
+// under 10 % of the vertices fracture, their types are judged again with
+// larger balls, r·1.25 and r·1.5: where a larger ball turns a large share
+// of the surface — 30 % of the vertices by default — from original to
+// fracture, the break had relief that the smaller ball missed, and the
+// smallest such ball is used for the whole analysis. Otherwise r stands.
+// (Every face's residual grows with the ball, by 1.5–1.9 times at 1.25 r
+// on one brick, the surface's as the break's, while ϖ_fit's lower clamp
+// stays: so a larger ball also reads a noisy original face rougher, which
+// is why the check is kept to fragments where the break went missing.)
+// On fragments with the generator's breaks, whole runs at 1.25 r change
+// the type of at most 7 % of a fragment's vertices (100 fragments, seed
+// 101), on the real scans at most 5 %; on smoother breaks up to 76 %
 // (bench/README.md, "Smooth breaks").
 //
 // The check samples: every `sample_every`-th interior vertex of every face
@@ -41,6 +46,12 @@ struct RoughnessScaleParams {
   /// Share of the vertices that a larger ball must turn from original to
   /// fracture for it to be used.
   double switch_share = 0.3;
+  /// The check runs only where the faces typed at r leave less than this
+  /// share of the vertices fracture: a fragment is broken off, so its break
+  /// is a good part of its surface, and a break found is not looked for
+  /// again (a noisy original face, just under ϖ_fit at r, was turned on one
+  /// 200k brick whose break r had found).
+  double found_fracture_share = 0.1;
   /// One ball centre per this many interior vertices of a face.
   int sample_every = 16;
 };
