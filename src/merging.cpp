@@ -2,21 +2,51 @@
 
 #include "sherd/normals.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <tuple>
 
 namespace sherd {
 namespace {
 
+/// Sums of positions and of their outer products over a face's vertices:
+/// enough for the least-squares plane of any union of faces.
+struct Moments {
+  double count = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  void add(const Vec3& p) {
+    const Eigen::Vector3d q = p.cast<double>();
+    count += 1, sum += q, outer += q * q.transpose();
+  }
+  Moments& operator+=(const Moments& o) {
+    count += o.count, sum += o.sum, outer += o.outer;
+    return *this;
+  }
+  /// Root-mean-square distance of the points from their least-squares
+  /// plane, and along their longest axis: the square roots of the
+  /// covariance's smallest and largest eigenvalues.
+  [[nodiscard]] std::pair<double, double> plane_rms_and_extent() const {
+    if (count < 3) return {0, 0};
+    const Eigen::Vector3d mean = sum / count;
+    const Eigen::Matrix3d covariance = outer / count - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
+    return {std::sqrt(std::max(solver.eigenvalues()[0], 0.0)), std::sqrt(std::max(solver.eigenvalues()[2], 0.0))};
+  }
+};
+
 /// Disjoint sets over face ids, union by rank with path compression (the
 /// paper's choice, after Galler & Fischer 1964). The surviving root carries
 /// the merged face's normal sum and type.
 class FaceForest {
  public:
-  FaceForest(std::vector<Vec3> normal_sums, std::vector<float> sizes, std::span<const std::uint8_t> fracture)
+  FaceForest(std::vector<Vec3> normal_sums, std::vector<float> sizes, std::vector<Moments> moments,
+             std::span<const std::uint8_t> fracture)
       : parent_(normal_sums.size()), rank_(normal_sums.size(), 0), normal_sum_(std::move(normal_sums)),
-        size_(std::move(sizes)), fracture_(fracture.begin(), fracture.end()) {
+        size_(std::move(sizes)), moments_(std::move(moments)), fracture_(fracture.begin(), fracture.end()) {
     std::iota(parent_.begin(), parent_.end(), 0u);
   }
   std::uint32_t find(std::uint32_t f) {
@@ -34,7 +64,9 @@ class FaceForest {
     if (rank_[a] == rank_[b]) ++rank_[a];
     normal_sum_[a] += normal_sum_[b];
     size_[a] += size_[b];
+    moments_[a] += moments_[b];
   }
+  [[nodiscard]] const Moments& moments(std::uint32_t root) const { return moments_[root]; }
   [[nodiscard]] Vec3 normal(std::uint32_t root) const { return normal_sum_[root].normalized(); }
   /// Whether the face has a direction at all: the mean of its unit normals
   /// is at least half a unit long. A face curving all round (a pot's whole
@@ -56,6 +88,7 @@ class FaceForest {
   std::vector<std::uint8_t> rank_;
   std::vector<Vec3> normal_sum_;
   std::vector<float> size_;  ///< vertices
+  std::vector<Moments> moments_;
   std::vector<std::uint8_t> fracture_;
 };
 
@@ -132,14 +165,16 @@ std::size_t merge_best_first(std::span<const Seam> seams, FaceForest& forest, Ac
 }  // namespace
 
 MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
-                        std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                        std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
                         std::span<const std::uint8_t> rough, const MergingParams& params) {
   std::vector<Vec3> sums(labels.count, Vec3::Zero());
   std::vector<float> sizes(labels.count, 0.0f);
+  std::vector<Moments> moments(labels.count);
   for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
-    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0) sums[f] += vertex_normals[v], sizes[f] += 1;
+    if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0)
+      sums[f] += vertex_normals[v], sizes[f] += 1, moments[f].add(positions[v]);
   const double total_vertices = std::accumulate(sizes.begin(), sizes.end(), 0.0);
-  FaceForest forest(std::move(sums), std::move(sizes), fracture);
+  FaceForest forest(std::move(sums), std::move(sizes), std::move(moments), fracture);
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
 
@@ -206,6 +241,39 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
         ++m;
       }
       result.splinter_merges += m;
+      if (m) continue;
+    }
+    if (params.plane_ratio > 0) {
+      // Rule e: narrow fracture pieces of one break plane, the flattest
+      // union first.
+      FaceLabels current = labels;
+      for (std::int32_t& f : current.face_of_vertex)
+        if (f >= 0) f = static_cast<std::int32_t>(forest.find(f));
+      const std::vector<std::uint8_t> wide = wide_faces(current, neighbours, params.strip_rings);
+      std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
+      for (const Seam& s : seams) {
+        if (!forest.fracture(s.a) || !forest.fracture(s.b) || wide[s.a] || wide[s.b]) continue;
+        Moments both = forest.moments(s.a);
+        both += forest.moments(s.b);
+        const auto [rms, extent] = both.plane_rms_and_extent();
+        // Parts flat to rounding (a test's exact plane) count as a
+        // millionth of the union's extent off their plane.
+        const double parts = std::max({forest.moments(s.a).plane_rms_and_extent().first,
+                                       forest.moments(s.b).plane_rms_and_extent().first, 1e-6 * extent});
+        const double ratio = rms / parts;
+        if (ratio <= params.plane_ratio) candidates.emplace_back(ratio, s.a, s.b);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      std::vector<std::uint8_t> grew(labels.count, 0);
+      std::size_t m = 0;
+      for (const auto& [ratio, a, b] : candidates) {
+        // One merge per face and pass: a grown face has a new plane.
+        if (grew[a] || grew[b]) continue;
+        forest.unite(a, b);
+        grew[a] = grew[b] = 1;
+        ++m;
+      }
+      result.plane_merges += m;
       if (m) continue;
     }
     break;

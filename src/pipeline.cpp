@@ -204,6 +204,7 @@ StageCounts& StageCounts::operator+=(const StageCounts& o) {
   enclosed_merges += o.enclosed_merges;
   cylinder_merges += o.cylinder_merges;
   splinter_merges += o.splinter_merges;
+  plane_merges += o.plane_merges;
   seam_vertices_moved += o.seam_vertices_moved;
   return *this;
 }
@@ -318,12 +319,13 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   counts.seam_vertices_moved = seams.vertices_moved;
   counts.faces_before_merging = grown.count;
   MergeResult merged = timed(t, "merging", [&] {
-    return merge_faces(grown, types, p.normals, p.neighbours, rough, params.merging);
+    return merge_faces(grown, types, p.smoothed, p.normals, p.neighbours, rough, params.merging);
   });
   counts.similar_merges = merged.similar_merges;
   counts.enclosed_merges = merged.enclosed_merges;
   counts.cylinder_merges = merged.cylinder_merges;
   counts.splinter_merges = merged.splinter_merges;
+  counts.plane_merges = merged.plane_merges;
   const auto& input = p.order.input_vertex;
   r.labels.face_of_vertex = to_input_order(merged.labels.face_of_vertex, input);
   r.labels.count = merged.labels.count;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace sherd {
 namespace {
@@ -20,7 +21,7 @@ std::vector<std::uint8_t> by_column(const test::Grid& g, const std::function<boo
 
 MergeResult merge(const test::Grid& g, const FaceLabels& labels, const std::vector<std::uint8_t>& fracture,
                   const std::vector<std::uint8_t>& rough, const MergingParams& params = {}) {
-  return merge_faces(labels, fracture, g.normals(), g.neighbours, rough, params);
+  return merge_faces(labels, fracture, g.mesh.positions, g.normals(), g.neighbours, rough, params);
 }
 
 /// Flat 11×5 grid: face 0 = columns 0..4, face 1 = columns 5..10.
@@ -160,7 +161,7 @@ TEST(Merging, BestPairFirstAndRecheckedAfterAMerge) {
   // keeps root C, so A–B is re-checked: passes). Same faces, same answer.
   for (const bool swapped : {false, true}) {
     const FaceLabels labels = g.labels([&](int i, int) { return swapped && i >= 4 ? 3 - i / 4 : i / 4; });
-    const MergeResult r = merge_faces(labels, std::vector<std::uint8_t>{0, 0, 0}, normals, g.neighbours,
+    const MergeResult r = merge_faces(labels, std::vector<std::uint8_t>{0, 0, 0}, g.mesh.positions, normals, g.neighbours,
                                       smooth, {.cylinder_rule = false});
     EXPECT_EQ(r.labels.count, 2) << (swapped ? "B, C ids swapped" : "ids A 0, B 1, C 2");
     EXPECT_EQ(r.similar_merges, 1u);
@@ -211,6 +212,54 @@ TEST(Merging, SplinterJoinsANeighbourOfItsOwnTypeFirst) {
   EXPECT_EQ(r.splinter_merges, 1u);
   for (std::uint32_t v = 0; v < g.size(); ++v)
     EXPECT_EQ(r.fracture[r.labels.face_of_vertex[v]], labels.face_of_vertex[v] != 0 ? 1 : 0) << "vertex " << v;
+}
+
+/// A pot's wall break at the analysis scale: a strip three rings wide
+/// (rows 2..4 of a 19×6 grid) between the outer and inner wall (rows 0..1
+/// and 5..6, original), split in two at column 9.5 into fracture pieces A
+/// and B whose vertex normals the roundings on either side have tilted
+/// ±35° about the strip's length (70° apart, over γ). The strip's relief
+/// is a checkerboard of ±0.2. `fold` raises everything right of the split
+/// with that slope.
+struct WallBreak {
+  explicit WallBreak(double fold)
+      : g(test::grid(19, 6, 1.0, [fold](int i, int j) {
+          return (j >= 2 && j <= 4 ? ((i + j) % 2 ? -0.2 : 0.2) : 0.0) + (i > 9 ? fold * (i - 9) : 0.0);
+        })) {
+    labels = g.labels([](int i, int j) { return j <= 1 ? 0 : j >= 5 ? 1 : i <= 9 ? 2 : 3; });
+    normals = g.normals();
+    const float tilt = 35.0f * std::numbers::pi_v<float> / 180.0f;
+    for (std::uint32_t v = 0; v < g.size(); ++v)
+      if (labels.face_of_vertex[v] >= 2)
+        normals[v] = Vec3(0, labels.face_of_vertex[v] == 2 ? std::sin(tilt) : -std::sin(tilt), std::cos(tilt));
+  }
+  [[nodiscard]] std::size_t fracture_faces(const MergingParams& params = {}) const {
+    const std::vector<std::uint8_t> smooth(g.size(), 0);
+    const MergeResult r = merge_faces(labels, std::vector<std::uint8_t>{0, 0, 1, 1}, g.mesh.positions, normals,
+                                      g.neighbours, smooth, params);
+    return test::count_nonzero(r.fracture);
+  }
+  test::Grid g;
+  FaceLabels labels;
+  std::vector<Vec3> normals;
+};
+
+TEST(Merging, PiecesOfOneNarrowBreakPlaneMergeByRuleE) {
+  // Flat: A and B lie on z = ±0.2, each 0.1997 off its least-squares plane
+  // and the union 0.1999 (ratio 1.001 ≤ 1.5): one break face. Rule e off,
+  // nothing else joins them (70° apart, each with three neighbours).
+  const WallBreak flat(0.0);
+  EXPECT_EQ(flat.fracture_faces(), 1u);
+  EXPECT_EQ(flat.fracture_faces({.plane_ratio = 0}), 2u);
+  // Faces that reach `strip_rings` rings from another face are not strips:
+  // A and B reach ring 1 only.
+  EXPECT_EQ(flat.fracture_faces({.strip_rings = 1}), 2u);
+}
+
+TEST(Merging, TwoBreaksMeetingAtACornerStayApartUnderRuleE) {
+  // B rises at 45°: A is 0.1997 off its plane, B 0.1414, their union 0.8165
+  // (ratio 4.09 > 1.5): two breaks meeting at the strip's corner.
+  EXPECT_EQ(WallBreak(1.0).fracture_faces(), 2u);
 }
 
 }  // namespace

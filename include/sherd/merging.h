@@ -10,9 +10,19 @@
 //     surface. A natural break never forms a cylinder, so only original
 //     faces merge this way;
 //  d. beyond the paper: a splinter (a face under `splinter_share` of the
-//     vertices) joins the neighbour it shares the longest seam with.
-// Candidates are taken best first (smallest normal angle, then ids), so the
-// result is deterministic.
+//     vertices) joins the neighbour it shares the longest seam with;
+//  e. beyond the paper: two adjacent narrow fracture faces whose union
+//     lies on one plane about as closely as its parts do are one break.
+//     Where a break is a strip a few rings wide (across a pot's wall, at
+//     the analysis scale) with rounded edges on both sides, its normals
+//     sweep from one wall's to the other's, and region growing cuts it
+//     into pieces 20–80° apart in mean normal, so rule a cannot join them;
+//     their positions still lie on the break's plane. Two breaks meeting
+//     at the strip's corner do not: the union of an L is far off any one
+//     plane. Positions, not normals, and a ratio, not a length, so the
+//     rule reads the same at any relief and scale.
+// Candidates are taken best first (smallest normal angle, for rule e the
+// smallest ratio, then ids), so the result is deterministic.
 #pragma once
 
 #include "sherd/faces.h"
@@ -34,6 +44,16 @@ struct MergingParams {
   /// neighbour, taking its type (0 = off). Default chosen by the quality
   /// sweep (bench/README.md).
   double splinter_share = 0.005;
+  /// Rule e (ours): two adjacent fracture faces, both narrow, merge when
+  /// the RMS distance of their union's positions from its least-squares
+  /// plane is at most this many times the larger of the parts' (0 = off).
+  /// Default chosen on the benchmark sets (bench/README.md: 1.3–1.5 score
+  /// alike, 2 joins true breaks).
+  double plane_ratio = 1.5;
+  /// Rule e: a face is narrow when none of its vertices is this many rings
+  /// from another face. Default chosen on the benchmark sets (4–6 score
+  /// alike; every fracture face costs ARI).
+  int strip_rings = 5;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off
   bool cylinder_rule = true;    ///< rule c on/off
@@ -42,12 +62,13 @@ struct MergingParams {
 struct MergeResult {
   FaceLabels labels;                   ///< compacted
   std::vector<std::uint8_t> fracture;  ///< per merged face
-  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0;
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0, plane_merges = 0;
 };
 
-/// Merges `labels` (with `fracture` per face) by rules a–c.
+/// Merges `labels` (with `fracture` per face) by rules a–e; `positions`
+/// are those the normals were computed from (the smoothed ones).
 [[nodiscard]] MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
-                                      std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                                      std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
                                       std::span<const std::uint8_t> rough, const MergingParams& params = {});
 
 }  // namespace sherd

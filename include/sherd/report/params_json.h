@@ -46,6 +46,9 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("rho", p.merging.rho, "cylinder rule: smooth share of a seam above which original faces merge");
   visit("splinter_share", p.merging.splinter_share,
         "faces smaller than this share of the vertices join their longest-seam neighbour (0: off)");
+  visit("plane_ratio", p.merging.plane_ratio,
+        "narrow fracture faces merge when their union fits one plane within this many times the parts' RMS (0: off)");
+  visit("plane_strip_rings", p.merging.strip_rings, "rings a fracture face must reach to be too wide for the plane rule");
   visit("rough_patch_factor", p.patches.factor,
         "original faces split off connected patches whose roughness exceeds this many times the threshold");
   visit("rough_patch_share", p.patches.min_share,
