@@ -39,6 +39,7 @@ std::vector<Config> configurations() {
   with("no smoothing", [](SegmentParams& p) { p.smoothing.iterations = 0; });
   with("no cylinder rule", [](SegmentParams& p) { p.merging.cylinder_rule = false; });
   with("no splinter merging", [](SegmentParams& p) { p.merging.splinter_share = 0; });
+  with("no break-plane merging (rule e)", [](SegmentParams& p) { p.merging.plane_ratio = 0; });
   with("no noise-face merging (K=1)", [](SegmentParams& p) { p.noise.min_vertices = 1; });
   with("Euclidean ball", [](SegmentParams& p) { p.roughness.connected_ball = false; });
   with("fixed varpi = 0.02, by e_kr", [](SegmentParams& p) {
