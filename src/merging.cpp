@@ -99,15 +99,36 @@ struct Seam {
   std::uint32_t smooth = 0;    ///< of which not rough
 };
 
+/// The labelled vertices with a neighbour in another face, in vertex
+/// order. Merging only ever removes seams, so every seam of the merged
+/// faces runs through these.
+std::vector<std::uint32_t> seam_vertices(const FaceLabels& labels, const Csr& neighbours) {
+  std::vector<std::uint32_t> seam;
+  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v) {
+    const std::int32_t own = labels.face_of_vertex[v];
+    if (own < 0) continue;
+    for (std::uint32_t u : neighbours[v])
+      if (labels.face_of_vertex[u] >= 0 && labels.face_of_vertex[u] != own) {
+        seam.push_back(v);
+        break;
+      }
+  }
+  return seam;
+}
+
 /// Every pair of adjacent merged faces with its seam, sorted by (a, b).
+/// `seam` holds, in vertex order, every vertex that may still be on one;
+/// those no longer on any are dropped from it. (Walking every vertex of
+/// the mesh in each round of merging took most of the stage.)
 std::vector<Seam> current_seams(const FaceLabels& labels, const Csr& neighbours,
-                                std::span<const std::uint8_t> rough, FaceForest& forest) {
+                                std::span<const std::uint8_t> rough, FaceForest& forest,
+                                std::vector<std::uint32_t>& seam) {
   // One entry per (pair, seam vertex): a vertex counts once per other face
   // it touches, however many neighbours it has there.
   std::vector<std::tuple<std::uint64_t, std::uint32_t>> entries;
   std::vector<std::uint32_t> touched;
-  for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v) {
-    if (labels.face_of_vertex[v] < 0) continue;
+  std::size_t kept = 0;
+  for (const std::uint32_t v : seam) {
     const std::uint32_t own = forest.find(labels.face_of_vertex[v]);
     touched.clear();
     for (std::uint32_t u : neighbours[v]) {
@@ -116,11 +137,14 @@ std::vector<Seam> current_seams(const FaceLabels& labels, const Csr& neighbours,
       if (other != own && std::find(touched.begin(), touched.end(), other) == touched.end())
         touched.push_back(other);
     }
+    if (touched.empty()) continue;
+    seam[kept++] = v;
     for (std::uint32_t other : touched) {
       const auto [a, b] = std::minmax(own, other);
       entries.emplace_back((std::uint64_t{a} << 32) | b, v);
     }
   }
+  seam.resize(kept);
   std::sort(entries.begin(), entries.end());
   std::vector<Seam> seams;
   for (const auto& [key, v] : entries) {
@@ -178,8 +202,9 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
 
+  std::vector<std::uint32_t> seam = seam_vertices(labels, neighbours);
   for (;;) {
-    auto seams = current_seams(labels, neighbours, rough, forest);
+    auto seams = current_seams(labels, neighbours, rough, forest, seam);
     if (params.similar_normals) {
       const std::size_t m = merge_best_first(seams, forest, [&](const Seam& s, const Vec3& na, const Vec3& nb) {
         const std::uint32_t a = forest.find(s.a), b = forest.find(s.b);
