@@ -64,7 +64,7 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/include/
 
 file(GLOB SHERD_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 sherd_library(sherd_io io ${SHERD_IO_SOURCES})
-target_link_libraries(sherd_io PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(sherd_io PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fmt::fmt)
 
 file(GLOB SHERD_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 sherd_library(sherd_core core ${SHERD_CORE_SOURCES})

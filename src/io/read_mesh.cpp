@@ -16,6 +16,8 @@
 #include <fmt/format.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -244,19 +246,41 @@ void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face
   CleaningReport& report = loaded.cleaning;
   const std::vector<Vec3>& positions = loaded.mesh.positions;
   const std::size_t n = positions.size();
+  // Each triangle judged in parallel: the area test reads its corners'
+  // positions, at random in a shuffled file (on a 3.94M-vertex scan most
+  // of reading went there). Then, in file order on one thread, the first
+  // bad corner is reported, the dropped counted and the rest kept.
+  enum Verdict : std::uint8_t { keep, bad_corner, repeated_corner, zero_area };
+  const auto verdict = std::make_unique_for_overwrite<Verdict[]>(triangles.size());  // every entry written
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Triangle t = triangles[i];
+      verdict[i] = t[0] >= n || t[1] >= n || t[2] >= n               ? bad_corner
+                   : t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ? repeated_corner
+                   : (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]) == Vec3::Zero()
+                       ? zero_area
+                       : keep;
+    }
+  });
   std::vector<std::uint8_t> used(n, 0);
   std::size_t kept = 0;
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const Triangle t = triangles[i];
-    for (const std::uint32_t corner : t)
-      if (corner >= n) throw corner_out_of_range(name, face_of(i), std::uint64_t{corner}, n);
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++report.dropped_repeated_corner;
-    } else if ((positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]) == Vec3::Zero()) {
-      ++report.dropped_zero_area;
-    } else {
-      triangles[kept++] = t;
-      used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    switch (verdict[i]) {
+      case bad_corner:
+        for (const std::uint32_t corner : t)
+          if (corner >= n) throw corner_out_of_range(name, face_of(i), std::uint64_t{corner}, n);
+        break;
+      case repeated_corner:
+        ++report.dropped_repeated_corner;
+        break;
+      case zero_area:
+        ++report.dropped_zero_area;
+        break;
+      case keep:
+        triangles[kept++] = t;
+        used[t[0]] = used[t[1]] = used[t[2]] = 1;
+        break;
     }
   }
   triangles.resize(kept);
