@@ -408,9 +408,16 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
   });
   std::vector<std::int32_t> piece_of_vertex;
   const std::int32_t piece_count = connected_pieces(p.neighbours, piece_of_vertex);
+  // The only piece is analysed on the scan itself, unused vertices
+  // included; several are gathered vertex by vertex.
   std::vector<std::vector<std::uint32_t>> members(piece_count);
-  for (std::uint32_t v = 0; v < piece_of_vertex.size(); ++v)
-    if (piece_of_vertex[v] >= 0) members[piece_of_vertex[v]].push_back(v);
+  if (piece_count == 1) {
+    members.front().resize(p.mesh.vertex_count());
+    std::iota(members.front().begin(), members.front().end(), 0u);
+  } else {
+    for (std::uint32_t v = 0; v < piece_of_vertex.size(); ++v)
+      if (piece_of_vertex[v] >= 0) members[piece_of_vertex[v]].push_back(v);
+  }
   std::stable_sort(members.begin(), members.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   for (auto& vertices : members) {
     if (piece_count > 1 && vertices.size() < min_piece_vertices) {
@@ -419,11 +426,6 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
     }
     PreparedScan::Piece piece;
     piece.vertices = std::move(vertices);
-    // The only piece is analysed on the scan itself, unused vertices included.
-    if (piece_count == 1) {
-      piece.vertices.resize(p.mesh.vertex_count());
-      std::iota(piece.vertices.begin(), piece.vertices.end(), 0u);
-    }
     // The piece as a mesh of its own (the scan itself when it is the only one).
     Mesh own;
     if (piece_count > 1) {
