@@ -4,10 +4,11 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace sherd {
@@ -23,6 +24,28 @@ std::uint64_t spread(std::uint64_t x) {
   x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
   x = (x | x << 2) & 0x1249249249249249ULL;
   return x;
+}
+
+/// Sorts `keys` by their bits from `low` up (a least-significant-digit
+/// radix sort, four passes of 10 bits): stable, so keys that agree there
+/// keep their order. 3.94M keys of this layout (random 39-bit codes):
+/// 0.21 s, against 0.62 s for tbb::parallel_sort and 0.57 s for std::sort
+/// (on the shared machine at a load of 4, about one core each).
+void radix_sort(std::vector<std::uint64_t>& keys, int low) {
+  constexpr int digit = 10, passes = 4;
+  constexpr std::uint64_t mask = (1u << digit) - 1;
+  const auto scratch = std::make_unique_for_overwrite<std::uint64_t[]>(keys.size());  // written before read
+  std::uint64_t* from = keys.data();
+  std::uint64_t* to = scratch.get();
+  for (int pass = 0; pass < passes; ++pass) {
+    const int shift = low + pass * digit;
+    std::array<std::size_t, (1u << digit) + 1> start{};
+    for (std::size_t i = 0; i < keys.size(); ++i) ++start[((from[i] >> shift) & mask) + 1];
+    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (std::size_t i = 0; i < keys.size(); ++i) to[start[(from[i] >> shift) & mask]++] = from[i];
+    std::swap(from, to);
+  }
+  static_assert(passes % 2 == 0, "the last pass writes into keys");
 }
 
 }  // namespace
@@ -49,7 +72,9 @@ VertexOrder spatial_order(const Mesh& mesh) {
       keys[v] = morton << index_bits | v;
     }
   });
-  tbb::parallel_sort(keys.begin(), keys.end());
+  // By Morton code; within a cell the keys are in index order already.
+  static_assert(index_bits + 4 * 10 >= 64, "the radix sort's passes cover the Morton code");
+  radix_sort(keys, index_bits);
   VertexOrder order;
   order.input_vertex.resize(n);
   std::vector<std::uint32_t> internal(n);
