@@ -17,7 +17,8 @@ target_compile_features(sherd_readers_fuzz PUBLIC cxx_std_20)
 target_include_directories(sherd_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(sherd_readers_fuzz PUBLIC ${SHERD_FUZZ_FLAGS} -g)
 target_link_options(sherd_readers_fuzz PUBLIC ${SHERD_FUZZ_FLAGS})
-target_link_libraries(sherd_readers_fuzz PUBLIC Eigen3::Eigen fmt::fmt PRIVATE sherd_warnings)
+# TBB: the readers judge triangles in parallel (read_mesh.cpp).
+target_link_libraries(sherd_readers_fuzz PUBLIC Eigen3::Eigen fmt::fmt TBB::tbb PRIVATE sherd_warnings)
 
 add_custom_target(fuzzers)
 foreach(format ply obj off stl)
