@@ -29,9 +29,6 @@ RoughnessScale choose_roughness_scale(const ScaleCheckInput& in, const Roughness
   RoughnessScale chosen{base, 0.0};
   // A threshold given by hand was chosen for the scale it was given at.
   if (params.max_factor <= 1 || in.threshold.fixed || in.faces.count == 0) return chosen;
-  const std::vector<std::uint32_t> centres = sample_centres(in.faces, in.interior, std::max(1, params.sample_every));
-  std::vector<std::uint8_t> sampled(in.positions.size(), 0);
-  for (std::uint32_t v : centres) sampled[v] = 1;
   std::vector<std::size_t> size(in.faces.count, 0);
   std::size_t labelled = 0;
   for (std::int32_t f : in.faces.face_of_vertex)
@@ -39,6 +36,9 @@ RoughnessScale choose_roughness_scale(const ScaleCheckInput& in, const Roughness
   std::size_t fracture = 0;
   for (std::int32_t f = 0; f < in.faces.count; ++f) fracture += in.fracture[f] ? size[f] : 0;
   if (static_cast<double>(fracture) >= params.found_fracture_share * static_cast<double>(labelled)) return chosen;
+  const std::vector<std::uint32_t> centres = sample_centres(in.faces, in.interior, std::max(1, params.sample_every));
+  std::vector<std::uint8_t> sampled(in.positions.size(), 0);
+  for (std::uint32_t v : centres) sampled[v] = 1;
   // Share of the vertices that a ball of `radius` turns to fracture.
   const auto turned_at = [&](double radius) {
     RoughnessParams larger = in.roughness;
