@@ -1,84 +1,113 @@
 #include "sherd/input_repair.h"
 
+#include "sherd/vertex_order.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
+#include <atomic>
 #include <limits>
 #include <memory>
+#include <numeric>
+#include <tuple>
 
 namespace sherd {
 namespace {
 
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
-/// A 64-bit hash of the three coordinates' bit patterns.
-std::uint64_t position_hash(const Vec3& p) {
-  std::uint32_t bits[3];
-  std::memcpy(bits, p.data(), sizeof bits);
-  std::uint64_t h = (bits[0] * 0x9E3779B97F4A7C15ull) ^ (bits[1] * 0xC2B2AE3D27D4EB4Full);
-  h = (h ^ (h >> 31)) + bits[2] * 0x165667B19E3779F9ull;
-  return h ^ (h >> 29);
-}
-
 /// Whether triangle t, as stored, runs from a to b along one of its edges.
 bool runs_from_to(const Triangle& t, std::uint32_t a, std::uint32_t b) {
   return (t[0] == a && t[1] == b) || (t[1] == a && t[2] == b) || (t[2] == a && t[0] == b);
 }
 
-}  // namespace
-
-RepairedMesh weld_coincident_vertices(Mesh&& input) {
+/// Welds `mesh` in place, searching only `cells`: cell [first, end) holds
+/// the vertices ids[first] .. ids[end − 1], ascending (with `ids` empty,
+/// first .. end − 1 themselves). Vertices at one position are in one cell.
+RepairedMesh weld_in_cells(Mesh&& mesh, std::span<const std::array<std::uint32_t, 2>> cells,
+                           std::span<const std::uint32_t> ids) {
   RepairedMesh out;
-  out.mesh = std::move(input);
+  out.mesh = std::move(mesh);
   std::vector<Vec3>& positions = out.mesh.positions;
   const std::size_t n = positions.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) positions[v] += Vec3::Zero();  // -0 becomes +0
+  });
+  if (cells.empty()) return out;
   std::vector<std::uint8_t> used(n, 0);
   for (const Triangle& t : out.mesh.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
-
-  // Welded in place: a vertex's analysis vertex is never above it, so the
-  // positions move down into their slots in one forward pass (below).
-  out.analysis_vertex.resize(n);
-  // Open addressing with linear probing. A slot holds the first vertex of a
-  // position in its low half and its hash's high bits in the high half, so
-  // a probe reads a position only when those agree.
-  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(2 * n, 16));
-  constexpr std::uint64_t empty = ~std::uint64_t{0};
-  std::vector<std::uint64_t> slots(capacity, empty);
-  std::uint32_t kept = 0;
-  for (std::size_t v = 0; v < n; ++v) {
-    const Vec3 p = positions[v] + Vec3::Zero();  // -0 becomes +0
-    positions[v] = p;
-    if (used[v]) {
-      const std::uint64_t hash = position_hash(p), tag = hash & ~std::uint64_t{none};
-      std::size_t slot = hash & (capacity - 1);
-      for (; slots[slot] != empty; slot = (slot + 1) & (capacity - 1))
-        if ((slots[slot] & ~std::uint64_t{none}) == tag && positions[slots[slot] & none] == p) break;
-      if (slots[slot] != empty) {
-        out.analysis_vertex[v] = out.analysis_vertex[slots[slot] & none];
-        ++out.welded_vertices;
+  // first[v]: the first referenced vertex at v's position (v itself for
+  // the first and for every vertex outside the cells), found cell by cell
+  // in parallel: by comparing with the members before it in a small cell,
+  // by sorting a large one (all of a mesh far smaller than its extent).
+  std::vector<std::uint32_t> first(n);
+  std::iota(first.begin(), first.end(), 0u);
+  std::atomic<std::size_t> welded = 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 256), [&](const auto& range) {
+    std::vector<std::uint32_t> members;
+    std::size_t merged = 0;
+    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+      members.clear();
+      for (std::uint32_t i = cells[c][0]; i < cells[c][1]; ++i) {
+        const std::uint32_t v = ids.empty() ? i : ids[i];
+        if (used[v]) members.push_back(v);
+      }
+      constexpr std::size_t compared = 32;
+      if (members.size() <= compared) {
+        for (std::size_t j = 1; j < members.size(); ++j)
+          for (std::size_t i = 0; i < j; ++i)
+            if (positions[members[i]] == positions[members[j]]) {
+              first[members[j]] = members[i], ++merged;
+              break;
+            }
         continue;
       }
-      slots[slot] = tag | v;
+      const auto key = [&](std::uint32_t v) {
+        const Vec3& p = positions[v];
+        return std::tuple(p.x(), p.y(), p.z(), v);
+      };
+      std::sort(members.begin(), members.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+      for (std::size_t j = 1, group = 0; j < members.size(); ++j)
+        if (positions[members[j]] == positions[members[group]])
+          first[members[j]] = members[group], ++merged;
+        else
+          group = j;
     }
-    out.analysis_vertex[v] = kept++;
+    welded += merged;
+  });
+  out.welded_vertices = welded;
+  if (out.welded_vertices == 0) return out;  // nothing moves: vertex v stays v
+  used = {};
+  // Kept vertices take the next analysis vertex in turn; a welded one takes
+  // its first's, which comes before it. The positions move down into their
+  // slots in the same forward pass.
+  out.analysis_vertex = std::move(first);
+  std::uint32_t kept = 0;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    std::uint32_t& a = out.analysis_vertex[v];
+    if (a == v)
+      positions[kept] = positions[v], a = kept++;
+    else
+      a = out.analysis_vertex[a];
   }
-  if (out.welded_vertices == 0) {
-    out.analysis_vertex = {};  // nothing moves: vertex v stays v
-    return out;
-  }
-  slots = {};
-  // Kept vertices take the next analysis vertex in turn; a welded one maps
-  // to an earlier kept one's, below that count.
-  std::uint32_t next = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (out.analysis_vertex[v] == next) positions[next++] = positions[v];
   positions.resize(kept);
-  for (Triangle& t : out.mesh.triangles)
-    for (std::uint32_t& c : t) c = out.analysis_vertex[c];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.mesh.triangle_count(), 16384), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t)
+      for (std::uint32_t& c : out.mesh.triangles[t]) c = out.analysis_vertex[c];
+  });
   return out;
+}
+
+}  // namespace
+
+RepairedMesh weld_coincident_vertices(Mesh&& ordered, const VertexOrder& order) {
+  return weld_in_cells(std::move(ordered), order.shared_cells, {});
+}
+
+RepairedMesh weld_coincident_vertices(Mesh&& input) {
+  const VertexOrder order = spatial_order(input);
+  return weld_in_cells(std::move(input), order.shared_cells, order.input_vertex);
 }
 
 RepairedMesh weld_coincident_vertices(const Mesh& input) { return weld_coincident_vertices(Mesh(input)); }

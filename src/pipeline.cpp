@@ -395,7 +395,7 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
     // Welding in place (a scan with no coincident vertices is not copied),
     // then orienting. The vertex–triangle rows are built between the two:
     // orienting needs them and leaves them as they are.
-    p.repair = weld_coincident_vertices(std::move(p.mesh));
+    p.repair = weld_coincident_vertices(std::move(p.mesh), p.order);
     p.mesh = std::move(p.repair.mesh);
     p.repair.mesh = Mesh{};
     p.triangles_of_vertex = vertex_triangles(p.mesh);

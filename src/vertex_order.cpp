@@ -76,6 +76,15 @@ VertexOrder spatial_order(const Mesh& mesh) {
   static_assert(index_bits + 4 * 10 >= 64, "the radix sort's passes cover the Morton code");
   radix_sort(keys, index_bits);
   VertexOrder order;
+  for (std::size_t i = 1; i < n;) {
+    if (keys[i] >> index_bits != keys[i - 1] >> index_bits) {
+      ++i;
+      continue;
+    }
+    const std::size_t first = i - 1;
+    while (i < n && keys[i] >> index_bits == keys[first] >> index_bits) ++i;
+    order.shared_cells.push_back({static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(i)});
+  }
   order.input_vertex.resize(n);
   std::vector<std::uint32_t> internal(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {

@@ -89,6 +89,29 @@ TEST(InputRepair, CubeWhoseTrianglesCarryTheirOwnCornersWeldsToEightVertices) {
   EXPECT_EQ(oriented.triangles, welded.mesh.triangles);
 }
 
+TEST(InputRepair, CopiesWeldInACellCrowdedByAFarAwayTriangle) {
+  // A triangle 10^6 away makes the Morton cells larger than the cube: all
+  // 36 corner copies share one cell, more than are compared pairwise, and
+  // are welded by sorting the cell.
+  const Mesh cube = test::box(1.0, 1.0, 1.0, 1.0).mesh();
+  Mesh loose = own_corners(cube);
+  const auto far = static_cast<std::uint32_t>(loose.vertex_count());
+  for (float x : {1e6f, 1e6f + 1, 1e6f}) loose.positions.push_back(Vec3(x, x == 1e6f ? 0.0f : 1.0f, 0.0f));
+  loose.positions[far + 2].y() = 1.0f, loose.positions[far + 2].z() = 1.0f;
+  loose.triangles.push_back({far, far + 1, far + 2});
+  const RepairedMesh welded = weld_coincident_vertices(loose);
+  EXPECT_EQ(welded.welded_vertices, 36u - 8u);
+  ASSERT_EQ(welded.mesh.vertex_count(), 8u + 3u);
+  for (std::size_t t = 0; t < 12; ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(welded.mesh.positions[welded.mesh.triangles[t][k]], cube.positions[cube.triangles[t][k]]);
+  // Numbered by first appearance: the first copy of each corner keeps the
+  // lowest number, and the far triangle's corners come last.
+  for (std::size_t v = 1; v < 36; ++v)
+    EXPECT_LE(welded.analysis_vertex[v], *std::max_element(welded.analysis_vertex.begin(), welded.analysis_vertex.begin() + v) + 1);
+  EXPECT_EQ(welded.mesh.triangles.back(), (Triangle{8, 9, 10}));
+}
+
 TEST(InputRepair, MeshWithoutCoincidentVerticesWeldsInPlaceUnchanged) {
   Mesh box = test::box(1.0, 1.0, 1.0, 0.25).mesh();
   box.positions[0].x() = -0.0f;  // a lone −0 is still its own position, made +0

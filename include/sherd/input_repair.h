@@ -18,13 +18,19 @@
 // closed piece (no open-boundary edge) so that its signed volume is
 // positive, an open one as most of its triangles did in the input.
 //
-// Both are linear in the mesh: a hash table on the exact positions, and a
-// breadth-first search over the vertex–triangle adjacency. Welding works in
-// place on a mesh handed over by value: a scan without coincident vertices
-// (the common case) is not copied at all.
+// Both are linear in the mesh. Vertices at one position share a cell of the
+// Morton order (vertex_order.h), so welding compares positions only within
+// the cells that hold two or more vertices, in parallel: in a scan whose
+// vertices all lie apart there is nothing to compare (a hash table over
+// every position took 5 % of a 1M-vertex run, on one thread, nearly every
+// probe a cache miss). Orienting is a breadth-first search over the
+// vertex–triangle adjacency. Welding works in place on a mesh handed over
+// by value: a scan without coincident vertices (the common case) is not
+// copied at all.
 #pragma once
 
 #include "sherd/mesh.h"
+#include "sherd/vertex_order.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -45,7 +51,12 @@ struct RepairedMesh {
 /// Welds the referenced vertices of `input` that share a position; the
 /// triangles keep their order and orientation. The result's mesh is
 /// `input` itself, welded in place.
+/// \throw InvalidInput for a mesh of 2^25 vertices or more (spatial_order).
 [[nodiscard]] RepairedMesh weld_coincident_vertices(Mesh&& input);
+
+/// The same for a mesh already in Morton order, `reorder(input, order)`:
+/// the order's shared cells say where to look.
+[[nodiscard]] RepairedMesh weld_coincident_vertices(Mesh&& ordered, const VertexOrder& order);
 
 /// The same on a copy of `input`.
 [[nodiscard]] RepairedMesh weld_coincident_vertices(const Mesh& input);

@@ -12,6 +12,7 @@
 
 #include "sherd/mesh.h"
 
+#include <array>
 #include <vector>
 
 namespace sherd {
@@ -19,6 +20,10 @@ namespace sherd {
 struct VertexOrder {
   std::vector<std::uint32_t> input_vertex;    ///< internal vertex → input vertex
   std::vector<std::uint32_t> input_triangle;  ///< internal triangle → input triangle
+  /// [first, end) of every run of two or more internal vertices that share
+  /// one Morton cell, in order. Vertices at one position share a cell, so
+  /// these runs are all the welding has to search (input_repair.h).
+  std::vector<std::array<std::uint32_t, 2>> shared_cells;
 };
 
 /// The Morton order of `mesh`'s vertices and the matching triangle order.
