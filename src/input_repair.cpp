@@ -15,7 +15,7 @@
 namespace sherd {
 namespace {
 
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t none = no_triangle;
 
 /// Whether triangle t, as stored, runs from a to b along one of its edges.
 bool runs_from_to(const Triangle& t, std::uint32_t a, std::uint32_t b) {
@@ -112,67 +112,15 @@ RepairedMesh weld_coincident_vertices(Mesh&& input) {
 
 RepairedMesh weld_coincident_vertices(const Mesh& input) { return weld_coincident_vertices(Mesh(input)); }
 
-std::size_t orient_consistently(Mesh& mesh) { return orient_consistently(mesh, vertex_triangles(mesh)); }
+std::size_t orient_consistently(Mesh& mesh) {
+  std::vector<std::uint32_t> across;
+  static_cast<void>(vertex_neighbours(mesh, vertex_triangles(mesh), nullptr, &across));
+  return orient_consistently(mesh, across);
+}
 
-std::size_t orient_consistently(Mesh& mesh, const Csr& around) {
+std::size_t orient_consistently(Mesh& mesh, std::span<const std::uint32_t> across) {
   const std::size_t count = mesh.triangle_count();
-  // across[3t + k]: the triangle on the other side of edge k (corners k, k+1)
-  // of t; `none` on an open boundary, `several` on a non-manifold edge.
-  // Found at corner k: of the triangles around it, those that also have
-  // corner k+1 share the edge. With each triangle's corners after and
-  // before that vertex listed for the row, all of a row's edges are
-  // settled by comparisons in a small buffer. Rows are independent and
-  // each (t, k) is written by one: they run in parallel.
-  constexpr std::uint32_t several = none - 1;
-  const auto across = std::make_unique_for_overwrite<std::uint32_t[]>(3 * count);  // every entry written below
-  // Edge k of t, over the whole triangles around its first corner: for
-  // rows with a triangle that has a corner twice, or with very many.
-  const auto across_edge = [&](std::uint32_t t, int k, std::span<const std::uint32_t> row) {
-    const std::uint32_t b = mesh.triangles[t][(k + 1) % 3];
-    std::uint32_t other = none;
-    int sharing = 0;
-    for (const std::uint32_t x : row) {
-      const Triangle& c = mesh.triangles[x];
-      int hits = (c[0] == b) + (c[1] == b) + (c[2] == b);
-      hits = x == t ? 0 : hits;
-      sharing += hits;
-      other = hits ? x : other;
-    }
-    across[3 * t + k] = sharing <= 1 ? other : several;
-  };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 4096), [&](const auto& range) {
-    constexpr std::size_t most = 32;
-    std::uint32_t next[most], previous[most], corner[most];
-    for (std::size_t a = range.begin(); a != range.end(); ++a) {
-      const auto row = around[a];
-      const std::size_t m = row.size();
-      bool simple = m <= most;  // and a occurs once in each of its triangles
-      for (std::size_t i = 0; simple && i < m; ++i) {
-        const Triangle& c = mesh.triangles[row[i]];
-        const std::uint32_t k = c[0] == a ? 0 : c[1] == a ? 1 : 2;
-        next[i] = c[(k + 1) % 3], previous[i] = c[(k + 2) % 3], corner[i] = k;
-        simple = i == 0 || row[i] != row[i - 1];
-      }
-      if (!simple) {
-        for (const std::uint32_t t : row)
-          for (int k = 0; k < 3; ++k)
-            if (mesh.triangles[t][k] == a) across_edge(t, k, row);
-        continue;
-      }
-      for (std::size_t i = 0; i < m; ++i) {
-        const std::uint32_t b = next[i];
-        std::uint32_t other = none;
-        int sharing = 0;
-        for (std::size_t j = 0; j < m; ++j) {
-          int hits = (next[j] == b) + (previous[j] == b);
-          hits = j == i ? 0 : hits;
-          sharing += hits;
-          other = hits ? row[j] : other;
-        }
-        across[3 * row[i] + corner[i]] = sharing <= 1 ? other : several;
-      }
-    }
-  });
+  constexpr std::uint32_t several = several_triangles;
   // Breadth first from each piece's first triangle, on one thread: which
   // triangles turn relative to the seed, and the pieces as runs of the
   // queue (whether closed: no open-boundary edge).

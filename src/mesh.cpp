@@ -14,7 +14,8 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge
   return vertex_neighbours(mesh, vertex_triangles(mesh), boundary_edge);
 }
 
-Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vector<std::uint8_t>* boundary_edge) {
+Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vector<std::uint8_t>* boundary_edge,
+                      std::vector<std::uint32_t>* across) {
   const std::size_t n = mesh.vertex_count();
   // Row v starts as the other two corners of each of v's triangles, at
   // twice v's offset among the triangle rows: filled in parallel, then
@@ -25,27 +26,89 @@ Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vec
   const auto raw = std::make_unique_for_overwrite<std::uint32_t[]>(2 * std::size_t{count[n]});
   std::vector<std::uint32_t> unique_count(n, 0);
   const auto raw_boundary = std::make_unique_for_overwrite<std::uint8_t[]>(boundary_edge ? 2 * std::size_t{count[n]} : 0);
+  if (across) across->resize(3 * mesh.triangle_count());  // every entry written below
+  // Edge k of t from its first corner's whole row: for rows with a
+  // triangle that has a corner twice, or with very many triangles.
+  const auto across_edge = [&](std::uint32_t t, int k, std::span<const std::uint32_t> row) {
+    const std::uint32_t b = mesh.triangles[t][(k + 1) % 3];
+    std::uint32_t other = no_triangle;
+    int sharing = 0;
+    for (const std::uint32_t x : row) {
+      const Triangle& c = mesh.triangles[x];
+      int hits = (c[0] == b) + (c[1] == b) + (c[2] == b);
+      hits = x == t ? 0 : hits;
+      sharing += hits;
+      other = hits ? x : other;
+    }
+    (*across)[3 * t + k] = sharing <= 1 ? other : several_triangles;
+  };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    // A simple row (each triangle has v once, at most `most` of them) is
+    // sorted as keys: the neighbour above, the triangle's place in the row
+    // and whether the edge leaves v towards it (the triangle's edge from
+    // corner k, k the corner at v) below. A neighbour's run of keys holds
+    // the triangles that share the edge to it.
+    constexpr std::size_t most = 32;
+    std::uint64_t key[2 * most];
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       std::uint32_t* const first = raw.get() + 2 * std::size_t{count[v]};
-      std::uint32_t* last = first;
+      std::uint8_t* const flag = boundary_edge ? raw_boundary.get() + 2 * std::size_t{count[v]} : nullptr;
       const auto around = triangles_of_vertex[v];
-      for (std::size_t i = 0; i < around.size(); ++i) {
-        if (i > 0 && around[i] == around[i - 1]) continue;  // a corner repeated: all its corners below
+      const std::size_t m = around.size();
+      bool simple = m <= most;
+      std::uint8_t corner[most];
+      for (std::size_t i = 0; simple && i < m; ++i) {
         const Triangle& t = mesh.triangles[around[i]];
-        for (int k = 0; k < 3; ++k)
-          if (t[k] == v) *last++ = t[(k + 1) % 3], *last++ = t[(k + 2) % 3];
+        simple = i == 0 || around[i] != around[i - 1];  // a triangle with v twice is listed twice
+        const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        corner[i] = static_cast<std::uint8_t>(k);
+        key[2 * i] = std::uint64_t{t[(k + 1) % 3]} << 32 | i << 1 | 1;  // the edge from v
+        key[2 * i + 1] = std::uint64_t{t[(k + 2) % 3]} << 32 | i << 1;
       }
-      std::sort(first, last);
-      // After sorting, a neighbour listed once shares a single triangle
-      // with v: the edge is on an open boundary.
       std::uint32_t kept = 0;
-      for (auto* it = first; it != last;) {
-        auto* run = it;
-        while (run != last && *run == *it) ++run;
-        if (boundary_edge) raw_boundary[2 * std::size_t{count[v]} + kept] = run - it == 1;
-        first[kept++] = *it;
-        it = run;
+      if (simple) {
+        std::sort(key, key + 2 * m);
+        for (std::size_t r = 0; r < 2 * m;) {
+          const std::uint32_t u = static_cast<std::uint32_t>(key[r] >> 32);
+          std::size_t end = r + 1;
+          while (end < 2 * m && key[end] >> 32 == u) ++end;
+          // After sorting, a neighbour listed once shares a single triangle
+          // with v: the edge is on an open boundary.
+          if (flag) flag[kept] = end - r == 1;
+          first[kept++] = u;
+          if (across)
+            for (std::size_t e = r; e < end; ++e) {
+              if (!(key[e] & 1)) continue;
+              // Triangle i's edge to u; the others in the run share it.
+              const auto place = [&](std::size_t f) { return static_cast<std::uint32_t>(key[f]) >> 1; };
+              const std::uint32_t i = place(e);
+              std::size_t others = 0, other = e;
+              for (std::size_t f = r; f < end; ++f)
+                if (place(f) != i) ++others, other = f;
+              (*across)[3 * std::size_t{around[i]} + corner[i]] =
+                  others == 0 ? no_triangle : others == 1 ? around[place(other)] : several_triangles;
+            }
+          r = end;
+        }
+      } else {
+        std::uint32_t* last = first;
+        for (std::size_t i = 0; i < m; ++i) {
+          if (i > 0 && around[i] == around[i - 1]) continue;  // a corner repeated: all its corners below
+          const Triangle& t = mesh.triangles[around[i]];
+          for (int k = 0; k < 3; ++k)
+            if (t[k] == v) {
+              *last++ = t[(k + 1) % 3], *last++ = t[(k + 2) % 3];
+              if (across) across_edge(around[i], k, around);
+            }
+        }
+        std::sort(first, last);
+        for (auto* it = first; it != last;) {
+          auto* run = it;
+          while (run != last && *run == *it) ++run;
+          if (flag) flag[kept] = run - it == 1;
+          first[kept++] = *it;
+          it = run;
+        }
       }
       unique_count[v] = kept;
     }

@@ -391,21 +391,24 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
     p.order = spatial_order(input);
     p.mesh = reorder(input, p.order);
   });
-  timed(t, "repair", [&] {
-    // Welding in place (a scan with no coincident vertices is not copied),
-    // then orienting. The vertex–triangle rows are built between the two:
-    // orienting needs them and leaves them as they are.
+  // Welding in place (a scan with no coincident vertices is not copied),
+  // then the adjacency, then orienting with the triangles across each edge
+  // that the adjacency found (orienting changes neither the vertex–triangle
+  // rows nor the neighbours nor which edges are open).
+  timed(t, "welding", [&] {
     p.repair = weld_coincident_vertices(std::move(p.mesh), p.order);
     p.mesh = std::move(p.repair.mesh);
     p.repair.mesh = Mesh{};
-    p.triangles_of_vertex = vertex_triangles(p.mesh);
-    p.repair.flipped_triangles = orient_consistently(p.mesh, p.triangles_of_vertex);
   });
   std::vector<std::uint8_t> boundary_edge;
+  std::vector<std::uint32_t> across;
   timed(t, "adjacency", [&] {
-    p.neighbours = vertex_neighbours(p.mesh, p.triangles_of_vertex, &boundary_edge);
+    p.triangles_of_vertex = vertex_triangles(p.mesh);
+    p.neighbours = vertex_neighbours(p.mesh, p.triangles_of_vertex, &boundary_edge, &across);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
+  timed(t, "orienting", [&] { p.repair.flipped_triangles = orient_consistently(p.mesh, across); });
+  across = {};
   std::vector<std::int32_t> piece_of_vertex;
   const std::int32_t piece_count = connected_pieces(p.neighbours, piece_of_vertex);
   // The only piece is analysed on the scan itself, unused vertices

@@ -24,7 +24,9 @@
 // vertices all lie apart there is nothing to compare (a hash table over
 // every position took 5 % of a 1M-vertex run, on one thread, nearly every
 // probe a cache miss). Orienting is a breadth-first search over the
-// vertex–triangle adjacency. Welding works in place on a mesh handed over
+// triangles across each edge, which the rows of neighbours give at little extra
+// cost (matched in their sorted rows, they took 13 % of a 1M-vertex run's
+// instructions as a search of their own). Welding works in place on a mesh handed over
 // by value: a scan without coincident vertices (the common case) is not
 // copied at all.
 #pragma once
@@ -34,6 +36,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace sherd {
@@ -65,8 +68,9 @@ struct RepairedMesh {
 /// the top of the file), in place. Returns how many were flipped.
 std::size_t orient_consistently(Mesh& mesh);
 
-/// The same with the mesh's vertex_triangles given (orienting leaves them
-/// as they are, so the caller can keep them for later stages).
-std::size_t orient_consistently(Mesh& mesh, const Csr& triangles_of_vertex);
+/// The same with the triangles across every edge given, as
+/// vertex_neighbours finds them (orienting changes neither the rows of
+/// neighbours nor the open-boundary edges, so the caller keeps them).
+std::size_t orient_consistently(Mesh& mesh, std::span<const std::uint32_t> across);
 
 }  // namespace sherd

@@ -72,9 +72,19 @@ template <class Id>
 /// built.
 [[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge = nullptr);
 
+/// `across` entries: edge k of a triangle lies on an open boundary, or is
+/// shared by three or more triangles.
+inline constexpr std::uint32_t no_triangle = 0xffffffff;
+inline constexpr std::uint32_t several_triangles = no_triangle - 1;
+
 /// The same from the mesh's vertex_triangles, when the caller has them.
+/// With `across`, also, at 3t + k, the triangle on the other side of edge k
+/// of triangle t (from corner k to corner k + 1): no_triangle on an open
+/// boundary, several_triangles on a non-manifold edge. Orienting needs it;
+/// the edges are matched in the same sorted rows, at little extra cost.
 [[nodiscard]] Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex,
-                                    std::vector<std::uint8_t>* boundary_edge = nullptr);
+                                    std::vector<std::uint8_t>* boundary_edge = nullptr,
+                                    std::vector<std::uint32_t>* across = nullptr);
 
 /// The triangles incident to every vertex, in triangle order.
 [[nodiscard]] Csr vertex_triangles(const Mesh& mesh);
