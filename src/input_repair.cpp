@@ -2,11 +2,15 @@
 
 #include "sherd/vertex_order.h"
 
+#include "concurrent_sets.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -121,70 +125,96 @@ std::size_t orient_consistently(Mesh& mesh) {
 std::size_t orient_consistently(Mesh& mesh, std::span<const std::uint32_t> across) {
   const std::size_t count = mesh.triangle_count();
   constexpr std::uint32_t several = several_triangles;
-  // Breadth first from each piece's first triangle, on one thread: which
-  // triangles turn relative to the seed, and the pieces as runs of the
-  // queue (whether closed: no open-boundary edge).
-  std::vector<std::uint8_t> flip(count, 0), reached(count, 0);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(count);
-  std::vector<std::size_t> first;  // per piece, where it starts in the queue
-  std::vector<std::uint8_t> closed;
-  for (std::size_t seed = 0; seed < count; ++seed) {
-    if (reached[seed]) continue;
-    first.push_back(queue.size());
-    closed.push_back(1);
-    queue.push_back(static_cast<std::uint32_t>(seed));
-    reached[seed] = 1;
-    for (std::size_t i = first.back(); i < queue.size(); ++i) {
-      const std::uint32_t t = queue[i];
-      const Triangle& corners = mesh.triangles[t];
-      for (int k = 0; k < 3; ++k) {
-        // t as stored runs a→b; the neighbour u agrees with t as oriented
-        // when, as oriented, it runs the other way.
-        const std::uint32_t u = across[3 * t + k];
-        if (u == none) closed.back() = 0;
-        if (u >= several || reached[u]) continue;
-        reached[u] = 1;
-        flip[u] = runs_from_to(mesh.triangles[u], corners[k], corners[(k + 1) % 3]) != flip[t];
-        queue.push_back(u);
+  // Triangle t agrees with the triangle u across its edge k (a→b as
+  // stored) unless u, as stored, runs a→b too.
+  const auto agrees = [&](std::size_t t, int k, std::uint32_t u) {
+    const Triangle& corners = mesh.triangles[t];
+    return !runs_from_to(mesh.triangles[u], corners[k], corners[(k + 1) % 3]);
+  };
+  const bool consistent = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, count, 16384), true,
+      [&](const auto& range, bool all) {
+        for (std::size_t t = range.begin(); all && t != range.end(); ++t)
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = across[3 * t + k];
+            all = all && (u >= several || agrees(t, k, u));
+          }
+        return all;
+      },
+      std::logical_and<>());
+  // Per triangle: whether it turns relative to its piece's seed, and its
+  // piece, numbered in the order of the pieces' smallest triangle (the
+  // seed).
+  std::vector<std::uint8_t> flip(count, 0);
+  std::vector<std::uint32_t> piece, seed;
+  if (consistent) {
+    // Every manifold edge agrees already (nearly every scan): nothing turns
+    // within a piece, and the pieces are the triangles joined across
+    // manifold edges, in parallel.
+    ConcurrentSets sets(count);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
+      for (std::size_t t = range.begin(); t != range.end(); ++t)
+        for (int k = 0; k < 3; ++k)
+          if (const std::uint32_t u = across[3 * t + k]; u < several && u > t) sets.unite(static_cast<std::uint32_t>(t), u);
+    });
+    sets.number(piece, none, [](std::uint32_t) { return true; }, &seed);
+  } else {
+    // Breadth first from each piece's first triangle, on one thread: each
+    // triangle reached turns to agree with the one it was reached from.
+    piece.assign(count, none);
+    std::vector<std::uint32_t> queue;
+    queue.reserve(count);
+    for (std::size_t s = 0; s < count; ++s) {
+      if (piece[s] != none) continue;
+      const auto id = static_cast<std::uint32_t>(seed.size());
+      seed.push_back(static_cast<std::uint32_t>(s));
+      queue.assign(1, static_cast<std::uint32_t>(s));
+      piece[s] = id;
+      for (std::size_t i = 0; i < queue.size(); ++i) {
+        const std::uint32_t t = queue[i];
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t u = across[3 * t + k];
+          if (u >= several || piece[u] != none) continue;
+          piece[u] = id;
+          flip[u] = agrees(t, k, u) == flip[t];
+          queue.push_back(u);
+        }
       }
     }
   }
-  first.push_back(queue.size());
-  reached = {};
-  // Six times the signed volume of each triangle about its piece's seed's
-  // first corner, in parallel; added below in queue order, as the search
-  // met them.
-  const auto signed_volume = std::make_unique_for_overwrite<double[]>(queue.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queue.size(), 4096), [&](const auto& range) {
-    std::size_t piece = static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), range.begin()) - first.begin()) - 1;
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      while (i >= first[piece + 1]) ++piece;
-      const Eigen::Vector3d base = mesh.positions[mesh.triangles[queue[first[piece]]][0]].cast<double>();
-      const Triangle& corners = mesh.triangles[queue[i]];
+  // Each piece then faces outward: a closed one (no open-boundary edge) so
+  // that its signed volume is positive, an open one as most of its
+  // triangles did. Six times each triangle's signed volume about its
+  // seed's first corner, in parallel; summed per piece in triangle order.
+  std::vector<std::uint8_t> open(seed.size(), 0);
+  const auto signed_volume = std::make_unique_for_overwrite<double[]>(count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const std::uint32_t p = piece[t];
+      for (int k = 0; k < 3; ++k)
+        if (across[3 * t + k] == none) std::atomic_ref(open[p]).store(1, std::memory_order_relaxed);
+      const Eigen::Vector3d base = mesh.positions[mesh.triangles[seed[p]][0]].cast<double>();
+      const Triangle& corners = mesh.triangles[t];
       const auto at = [&](int k) { return Eigen::Vector3d(mesh.positions[corners[k]].cast<double>() - base); };
-      signed_volume[i] = at(0).dot(at(1).cross(at(2)));
+      signed_volume[t] = at(0).dot(at(1).cross(at(2)));
     }
   });
+  std::vector<double> volume(seed.size(), 0.0);
+  std::vector<std::size_t> turned(seed.size(), 0), size(seed.size(), 0);
+  for (std::size_t t = 0; t < count; ++t) {
+    volume[piece[t]] += flip[t] ? -signed_volume[t] : signed_volume[t];
+    turned[piece[t]] += flip[t];
+    ++size[piece[t]];
+  }
+  std::vector<std::uint8_t> turn_over(seed.size(), 0);
   std::size_t flipped = 0;
-  for (std::size_t piece = 0; piece + 1 < first.size(); ++piece) {
-    double volume = 0;
-    std::size_t turned = 0;
-    for (std::size_t i = first[piece]; i < first[piece + 1]; ++i) {
-      volume += flip[queue[i]] ? -signed_volume[i] : signed_volume[i];
-      turned += flip[queue[i]];
-    }
-    // Turn the piece all over when it faces inward.
-    const std::size_t size = first[piece + 1] - first[piece];
-    if (closed[piece] ? volume < 0 : 2 * turned > size) {
-      for (std::size_t i = first[piece]; i < first[piece + 1]; ++i) flip[queue[i]] ^= 1;
-      turned = size - turned;
-    }
-    flipped += turned;
+  for (std::size_t p = 0; p < seed.size(); ++p) {
+    turn_over[p] = open[p] ? 2 * turned[p] > size[p] : volume[p] < 0;
+    flipped += turn_over[p] ? size[p] - turned[p] : turned[p];
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t)
-      if (flip[t]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+      if (flip[t] != turn_over[piece[t]]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
   });
   return flipped;
 }

@@ -1,5 +1,7 @@
 #include "sherd/pipeline.h"
 
+#include "concurrent_sets.h"
+
 #include "sherd/edge_points.h"
 #include "sherd/errors.h"
 #include "sherd/normals.h"
@@ -85,25 +87,16 @@ void add_timings(StageTimings& total, const StageTimings& more) {
 
 /// Connected piece of every vertex over the mesh edges (-1: no neighbour,
 /// a vertex no triangle uses), numbered by smallest vertex; returns the
-/// number of pieces.
+/// number of pieces. Joined over the edges in parallel.
 std::int32_t connected_pieces(const Csr& neighbours, std::vector<std::int32_t>& piece) {
   const std::size_t n = neighbours.rows();
-  piece.assign(n, -1);
-  std::vector<std::uint32_t> stack;
-  std::int32_t count = 0;
-  for (std::uint32_t s = 0; s < n; ++s) {
-    if (piece[s] >= 0 || neighbours.degree(s) == 0) continue;
-    piece[s] = count;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
+  ConcurrentSets sets(n);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 16384), [&](const auto& range) {
+    for (std::uint32_t v = range.begin(); v != range.end(); ++v)
       for (std::uint32_t u : neighbours[v])
-        if (piece[u] < 0) piece[u] = count, stack.push_back(u);
-    }
-    ++count;
-  }
-  return count;
+        if (u > v) sets.unite(v, u);
+  });
+  return sets.number(piece, -1, [&](std::uint32_t v) { return neighbours.degree(v) > 0; });
 }
 
 void require(bool ok, const char* what) {

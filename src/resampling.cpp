@@ -1,5 +1,7 @@
 #include "sherd/resampling.h"
 
+#include "concurrent_sets.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -30,28 +32,6 @@ std::vector<std::uint64_t> cell_keys(const Mesh& mesh, double cell) {
   return keys;
 }
 
-/// The root of v's tree in `parent` (whose entries other threads may be
-/// linking): once every union is done, the smallest vertex of v's set.
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t v) {
-  for (;;) {
-    const std::uint32_t up = std::atomic_ref(parent[v]).load(std::memory_order_relaxed);
-    if (up == v) return v;
-    v = up;
-  }
-}
-
-/// Joins the sets of a and b, the larger root linked under the smaller, so
-/// that every root stays its set's smallest vertex; safe in parallel.
-void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
-  for (;;) {
-    a = find_root(parent, a), b = find_root(parent, b);
-    if (a == b) return;
-    if (a < b) std::swap(a, b);
-    std::uint32_t root = a;
-    if (std::atomic_ref(parent[a]).compare_exchange_weak(root, b, std::memory_order_relaxed)) return;
-  }
-}
-
 /// Cell cluster id per vertex (no_cluster where no edge touches it):
 /// vertices of one cell joined by edges inside it, numbered in the order
 /// of their smallest vertex; returns the number of clusters. The unions
@@ -60,22 +40,13 @@ std::uint32_t cluster_vertices(const Mesh& mesh, const Csr& neighbours, double c
                                std::vector<std::uint32_t>& cluster) {
   const std::vector<std::uint64_t> keys = cell_keys(mesh, cell);
   const std::size_t n = mesh.vertex_count();
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
+  ConcurrentSets sets(n);
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 16384), [&](const auto& range) {
     for (std::uint32_t v = range.begin(); v != range.end(); ++v)
       for (std::uint32_t u : neighbours[v])
-        if (u > v && keys[u] == keys[v]) unite(parent, v, u);
+        if (u > v && keys[u] == keys[v]) sets.unite(v, u);
   });
-  cluster.assign(n, no_cluster);
-  std::uint32_t count = 0;
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (parent[v] == v && neighbours.degree(v) > 0) cluster[v] = count++;
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 16384), [&](const auto& range) {
-    for (std::uint32_t v = range.begin(); v != range.end(); ++v)
-      if (neighbours.degree(v) > 0) cluster[v] = cluster[find_root(parent, v)];
-  });
-  return count;
+  return sets.number(cluster, no_cluster, [&](std::uint32_t v) { return neighbours.degree(v) > 0; });
 }
 
 /// The region, among v's own and its neighbours', whose seed is nearest to

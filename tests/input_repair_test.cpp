@@ -165,10 +165,10 @@ TEST(InputRepair, BoxWithHalfItsTrianglesFlippedIsTheBoxAgain) {
   EXPECT_EQ(r.fracture, reference.fracture);
 }
 
-TEST(InputRepair, ClosedPiecesTurnOutwardEachOnItsOwn) {
-  // Two boxes in one mesh, the second inside out: only it turns.
+/// Two boxes in one mesh, the second (triangles from half on) inside out.
+Mesh box_and_inside_out_box(std::size_t& half) {
   Mesh two = test::box(1.0, 1.0, 1.0, 0.25).mesh();
-  const std::size_t half = two.triangle_count();
+  half = two.triangle_count();
   const Mesh original = two;
   for (std::size_t t = 0; t < half; ++t) {
     Triangle copy = original.triangles[t];
@@ -176,10 +176,28 @@ TEST(InputRepair, ClosedPiecesTurnOutwardEachOnItsOwn) {
     two.triangles.push_back({copy[0], copy[2], copy[1]});
   }
   for (const Vec3& p : original.positions) two.positions.push_back(p + Vec3(3, 0, 0));
-  Mesh expected = two;
-  expected = flipped(expected, [&](std::size_t t) { return t >= half; });
+  return two;
+}
+
+TEST(InputRepair, ClosedPiecesTurnOutwardEachOnItsOwn) {
+  // Only the box inside out turns.
+  std::size_t half = 0;
+  Mesh two = box_and_inside_out_box(half);
+  const Mesh expected = flipped(two, [&](std::size_t t) { return t >= half; });
   EXPECT_EQ(orient_consistently(two), half);
   EXPECT_EQ(two.triangles, expected.triangles);
+}
+
+TEST(InputRepair, ClosedPiecesTurnOutwardAlsoWhenATriangleDisagrees) {
+  // As above, with one triangle of the first box flipped as well: the
+  // pieces are found by the search instead (no longer every edge agrees),
+  // with the same result.
+  std::size_t half = 0;
+  const Mesh two = box_and_inside_out_box(half);
+  const Mesh expected = flipped(two, [&](std::size_t t) { return t >= half; });
+  Mesh mixed = flipped(two, [](std::size_t t) { return t == 5; });
+  EXPECT_EQ(orient_consistently(mixed), half + 1);
+  EXPECT_EQ(mixed.triangles, expected.triangles);
 }
 
 TEST(InputRepair, OpenSheetKeepsTheOrientationMostOfItsTrianglesHad) {

@@ -23,12 +23,14 @@
 // the cells that hold two or more vertices, in parallel: in a scan whose
 // vertices all lie apart there is nothing to compare (a hash table over
 // every position took 5 % of a 1M-vertex run, on one thread, nearly every
-// probe a cache miss). Orienting is a breadth-first search over the
-// triangles across each edge, which the rows of neighbours give at little extra
-// cost (matched in their sorted rows, they took 13 % of a 1M-vertex run's
-// instructions as a search of their own). Welding works in place on a mesh handed over
-// by value: a scan without coincident vertices (the common case) is not
-// copied at all.
+// probe a cache miss). Orienting uses the triangles across each edge, which
+// the rows of neighbours give at little extra cost (as a search of their
+// own they took 13 % of a 1M-vertex run's instructions). When every
+// manifold edge agrees already, as in nearly every scan, no triangle turns
+// within its piece and the pieces are joined in parallel; only otherwise
+// does the breadth-first search run, on one thread. Welding works in place
+// on a mesh handed over by value: a scan without coincident vertices (the
+// common case) is not copied at all.
 #pragma once
 
 #include "sherd/mesh.h"
