@@ -5,7 +5,10 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <numeric>
 #include <tuple>
 
@@ -36,6 +39,23 @@ struct Moments {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
     return {std::sqrt(std::max(solver.eigenvalues()[0], 0.0)), std::sqrt(std::max(solver.eigenvalues()[2], 0.0))};
   }
+};
+
+/// A least-squares plane: centroid, unit normal, and the two in-plane axes
+/// (longest first), with the RMS distance of the points from it.
+struct Plane {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ(), longest = Eigen::Vector3d::UnitX(),
+                  across = Eigen::Vector3d::UnitY();
+  double rms = 0;
+  explicit Plane(const Moments& m) {
+    if (m.count < 3) return;
+    centre = m.sum / m.count;
+    const Eigen::Matrix3d covariance = m.outer / m.count - centre * centre.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    normal = solver.eigenvectors().col(0), across = solver.eigenvectors().col(1), longest = solver.eigenvectors().col(2);
+    rms = std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
+  }
+  [[nodiscard]] double distance(const Eigen::Vector3d& p) const { return std::abs((p - centre).dot(normal)); }
 };
 
 /// Disjoint sets over face ids, union by rank with path compression (the
@@ -186,6 +206,160 @@ std::size_t merge_best_first(std::span<const Seam> seams, FaceForest& forest, Ac
   return merged;
 }
 
+/// Rule f's two-plane split of one face (`members`, its vertices): 1 per
+/// member on the second plane's side, or empty when two planes do not fit
+/// it better than one by `ratio`, a part would be under `smallest`, or
+/// rule a or b would join the parts again: their mean normals under
+/// `min_angle` degrees apart, or a part touching no face but the other.
+std::vector<std::uint8_t> two_plane_split(std::span<const std::uint32_t> members, std::span<const Vec3> positions,
+                                          std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                                          std::span<const std::int32_t> face_of_vertex, double ratio, double smallest,
+                                          double min_angle) {
+  constexpr int directions = 4, iterations = 20;
+  const std::size_t n = members.size();
+  std::vector<Eigen::Vector3d> points(n);
+  Moments all;
+  for (std::size_t i = 0; i < n; ++i) points[i] = positions[members[i]].cast<double>(), all.add(positions[members[i]]);
+  const Plane whole(all);
+  const auto side_moments = [&](const std::vector<std::uint8_t>& side) {
+    std::array<Moments, 2> m;
+    for (std::size_t i = 0; i < n; ++i) m[side[i]].add(positions[members[i]]);
+    return m;
+  };
+  // k-planes (two), started from cuts through the centre across each of
+  // `directions` in-plane directions; the best fit wins.
+  std::vector<std::uint8_t> best;
+  double best_sum = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < directions; ++k) {
+    const double angle = std::numbers::pi * k / directions;
+    const Eigen::Vector3d cut = std::cos(angle) * whole.longest + std::sin(angle) * whole.across;
+    std::vector<std::uint8_t> side(n);
+    for (std::size_t i = 0; i < n; ++i) side[i] = (points[i] - whole.centre).dot(cut) > 0;
+    for (int it = 0; it < iterations; ++it) {
+      const auto m = side_moments(side);
+      if (m[0].count < 3 || m[1].count < 3) break;
+      const Plane a(m[0]), b(m[1]);
+      bool changed = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t s = b.distance(points[i]) < a.distance(points[i]);
+        changed = changed || s != side[i];
+        side[i] = s;
+      }
+      if (!changed) break;
+    }
+    const auto m = side_moments(side);
+    if (m[0].count < 3 || m[1].count < 3) continue;
+    const Plane a(m[0]), b(m[1]);
+    const double sum = m[0].count * a.rms * a.rms + m[1].count * b.rms * b.rms;
+    if (sum < best_sum) best_sum = sum, best = std::move(side);
+  }
+  if (best.empty()) return {};
+
+  // Each side keeps its largest connected region; the rest joins, ring by
+  // ring, the side most of its settled neighbours are on.
+  std::vector<std::int32_t> index_of(face_of_vertex.size(), -1);
+  for (std::size_t i = 0; i < n; ++i) index_of[members[i]] = static_cast<std::int32_t>(i);
+  const std::int32_t face = face_of_vertex[members[0]];
+  const auto members_around = [&](std::size_t i, auto&& visit) {
+    for (std::uint32_t u : neighbours[members[i]])
+      if (face_of_vertex[u] == face && index_of[u] >= 0) visit(static_cast<std::size_t>(index_of[u]));
+  };
+  std::vector<std::int32_t> region(n, -1);
+  std::array<std::int32_t, 2> largest{-1, -1};
+  std::array<std::size_t, 2> largest_size{0, 0};
+  std::vector<std::size_t> stack;
+  std::int32_t regions = 0;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (region[start] >= 0) continue;
+    std::size_t size = 0;
+    region[start] = regions, stack.assign(1, start);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++size;
+      members_around(i, [&](std::size_t j) {
+        if (region[j] < 0 && best[j] == best[start]) region[j] = regions, stack.push_back(j);
+      });
+    }
+    if (size > largest_size[best[start]]) largest_size[best[start]] = size, largest[best[start]] = regions;
+    ++regions;
+  }
+  constexpr std::uint8_t unsettled = 2;
+  std::vector<std::uint8_t> side(n);
+  for (std::size_t i = 0; i < n; ++i) side[i] = region[i] == largest[best[i]] ? best[i] : unsettled;
+  for (bool moved = true; moved;) {
+    moved = false;
+    std::vector<std::uint8_t> next = side;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (side[i] != unsettled) continue;
+      std::array<int, 2> votes{0, 0};
+      members_around(i, [&](std::size_t j) {
+        if (side[j] != unsettled) ++votes[side[j]];
+      });
+      if (votes[0] + votes[1] == 0) continue;
+      next[i] = votes[1] > votes[0] || (votes[1] == votes[0] && best[i] == 1);
+      moved = true;
+    }
+    side = std::move(next);
+  }
+  // A member no settled region reaches (the face is in pieces) stays
+  // with the first plane.
+  for (std::uint8_t& s : side) s = s == 1;
+
+  // Rule b would join a part that touches no face but the other again.
+  std::array<bool, 2> touches_other_face{false, false};
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t u : neighbours[members[i]])
+      if (face_of_vertex[u] >= 0 && face_of_vertex[u] != face) touches_other_face[side[i]] = true;
+  if (!touches_other_face[0] || !touches_other_face[1]) return {};
+  const auto m = side_moments(side);
+  if (std::min(m[0].count, m[1].count) < smallest) return {};
+  const double parts = std::max({Plane(m[0]).rms, Plane(m[1]).rms, 1e-6 * std::sqrt(all.outer.trace() / all.count)});
+  if (whole.rms < ratio * parts) return {};
+  std::array<Vec3, 2> normal_sum{Vec3::Zero(), Vec3::Zero()};
+  for (std::size_t i = 0; i < n; ++i) normal_sum[side[i]] += vertex_normals[members[i]];
+  if (angle_degrees(normal_sum[0].normalized(), normal_sum[1].normalized()) < min_angle) return {};
+  return side;
+}
+
+/// Rule f: splits every wide fracture face that two planes fit far better
+/// than one, the parts again, until none splits. Returns how many splits.
+std::size_t split_two_plane_faces(FaceLabels& labels, std::vector<std::uint8_t>& fracture, std::span<const Vec3> positions,
+                                  std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                                  const MergingParams& params) {
+  if (params.split_ratio <= 0 || labels.count == 0) return 0;
+  std::size_t labelled = 0;
+  for (std::int32_t f : labels.face_of_vertex) labelled += f >= 0;
+  const double smallest = params.split_share * static_cast<double>(labelled);
+  std::size_t splits = 0;
+  std::vector<std::int32_t> pending;
+  {
+    const std::vector<std::uint8_t> wide = wide_faces(labels, neighbours, params.strip_rings);
+    for (std::int32_t f = 0; f < labels.count; ++f)
+      if (fracture[f] && wide[f]) pending.push_back(f);
+  }
+  while (!pending.empty()) {
+    const std::int32_t f = pending.back();
+    pending.pop_back();
+    std::vector<std::uint32_t> members;
+    for (std::uint32_t v = 0; v < labels.face_of_vertex.size(); ++v)
+      if (labels.face_of_vertex[v] == f) members.push_back(v);
+    if (static_cast<double>(members.size()) < 2 * smallest) continue;
+    const std::vector<std::uint8_t> side =
+        two_plane_split(members, positions, vertex_normals, neighbours, labels.face_of_vertex, params.split_ratio,
+                        smallest, params.similar_normals ? params.gamma : 0.0);
+    if (side.empty()) continue;
+    const std::int32_t g = labels.count++;
+    fracture.push_back(fracture[f]);
+    for (std::size_t i = 0; i < members.size(); ++i)
+      if (side[i]) labels.face_of_vertex[members[i]] = g;
+    pending.push_back(f), pending.push_back(g);
+    ++splits;
+  }
+  if (splits) compact_labels(labels, fracture);
+  return splits;
+}
+
 }  // namespace
 
 MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
@@ -315,6 +489,7 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
   result.fracture.assign(result.labels.count, 0);
   for (std::size_t v = 0; v < before.size(); ++v)
     if (before[v] >= 0) result.fracture[result.labels.face_of_vertex[v]] = root_type[before[v]];
+  result.plane_splits = split_two_plane_faces(result.labels, result.fracture, positions, vertex_normals, neighbours, params);
   return result;
 }
 

@@ -181,6 +181,8 @@ void validate(const SegmentParams& p) {
   require(p.face_types.seam_rings >= 0 && p.face_types.seam_rings <= 255, "seam rings must be in 0..255");
   require(p.merging.gamma >= 0 && p.merging.gamma <= 180, "gamma must be in [0, 180] degrees");
   require(p.merging.rho >= 0 && p.merging.rho <= 1, "rho must be in [0, 1]");
+  require(p.merging.split_ratio >= 0, "split ratio must be at least 0");
+  require(p.merging.split_share > 0 && p.merging.split_share <= 0.5, "split share must be in (0, 0.5]");
   require(p.patches.factor >= 1, "rough patch factor must be at least 1");
   require(p.patches.min_share >= 0 && p.patches.min_share <= 1, "rough patch share must be in [0, 1]");
   require(p.seams.rings >= -1 && p.seams.rings <= 255, "seam refinement rings must be in -1..255");
@@ -198,6 +200,7 @@ StageCounts& StageCounts::operator+=(const StageCounts& o) {
   cylinder_merges += o.cylinder_merges;
   splinter_merges += o.splinter_merges;
   plane_merges += o.plane_merges;
+  plane_splits += o.plane_splits;
   seam_vertices_moved += o.seam_vertices_moved;
   return *this;
 }
@@ -319,6 +322,7 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   counts.cylinder_merges = merged.cylinder_merges;
   counts.splinter_merges = merged.splinter_merges;
   counts.plane_merges = merged.plane_merges;
+  counts.plane_splits = merged.plane_splits;
   const auto& input = p.order.input_vertex;
   r.labels.face_of_vertex = to_input_order(merged.labels.face_of_vertex, input);
   r.labels.count = merged.labels.count;

@@ -262,5 +262,58 @@ TEST(Merging, TwoBreaksMeetingAtACornerStayApartUnderRuleE) {
   EXPECT_EQ(WallBreak(1.0).fracture_faces(), 2u);
 }
 
+/// A 30×20 grid folded at column 15 by `degrees`, with a checkerboard
+/// relief of ±0.05 (each half is then 0.05 off its plane): rows 0..1 an
+/// original face, the rest one face of type `fracture`.
+struct BentBreak {
+  explicit BentBreak(double degrees)
+      : g(test::grid(30, 20, 1.0, [degrees](int i, int j) {
+          return ((i + j) % 2 ? -0.05 : 0.05) + (i > 15 ? std::tan(degrees * std::numbers::pi / 180.0) * (i - 15) : 0.0);
+        })) {}
+  [[nodiscard]] MergeResult split(std::uint8_t fracture, const MergingParams& params = {}) const {
+    const FaceLabels two = g.labels([](int, int j) { return j <= 1 ? 0 : 1; });
+    return merge(g, two, {0, fracture}, std::vector<std::uint8_t>(g.size(), 1), params);
+  }
+  test::Grid g;
+};
+
+TEST(Merging, BreakBentIntoTwoPlanesSplitsByRuleF) {
+  // Folded by 40°: one plane is 1.73 off the break, the halves 0.050 and
+  // 0.038 off theirs (ratio 35 ≥ 2), their normals 40° apart (≥ γ), each
+  // touching the original face: two break faces, the fold between them;
+  // columns up to 14 in one, from 16 in the other (15, on the fold, fits
+  // both).
+  const BentBreak bent(40.0);
+  const MergeResult r = bent.split(1);
+  ASSERT_EQ(r.labels.count, 3);
+  EXPECT_EQ(r.plane_splits, 1u);
+  EXPECT_EQ(r.fracture, (std::vector<std::uint8_t>{0, 1, 1}));
+  const std::int32_t left = r.labels.face_of_vertex[bent.g.at(0, 10)];
+  for (std::uint32_t v = 0; v < bent.g.size(); ++v) {
+    if (bent.g.row(v) <= 1) {
+      EXPECT_EQ(r.labels.face_of_vertex[v], 0) << "vertex " << v;
+    } else if (bent.g.col(v) < 15) {
+      EXPECT_EQ(r.labels.face_of_vertex[v], left) << "vertex " << v;
+    } else if (bent.g.col(v) > 15) {
+      EXPECT_NE(r.labels.face_of_vertex[v], left) << "vertex " << v;
+    }
+  }
+  // Off, or with parts required over half the vertices: one break face.
+  EXPECT_EQ(bent.split(1, {.split_ratio = 0}).labels.count, 2);
+  EXPECT_EQ(bent.split(1, {.split_share = 0.5}).labels.count, 2);
+  // Original faces are not breaks: rule f leaves them.
+  EXPECT_EQ(bent.split(0).plane_splits, 0u);
+}
+
+TEST(Merging, FlatOrGentlyBentBreakStaysOneFaceUnderRuleF) {
+  // Flat: two planes fit the relief no better than one. Folded by 10°, the
+  // halves' normals are under γ = 20° apart: rule a would join them again.
+  EXPECT_EQ(BentBreak(0.0).split(1).labels.count, 2);
+  EXPECT_EQ(BentBreak(10.0).split(1).labels.count, 2);
+  // With γ at 5°, the 10° fold is two planes: one is 0.40 off, 8 times the
+  // halves (0.050, 0.049).
+  EXPECT_EQ(BentBreak(10.0).split(1, {.gamma = 5}).labels.count, 3);
+}
+
 }  // namespace
 }  // namespace sherd

@@ -54,6 +54,13 @@ struct MergingParams {
   /// from another face. Default chosen on the benchmark sets (4–6 score
   /// alike; every fracture face costs ARI).
   int strip_rings = 5;
+  /// Rule f (ours): a wide fracture face (one reaching `strip_rings`)
+  /// splits in two when the RMS distance of its positions from its
+  /// least-squares plane is at least this many times the larger of the two
+  /// parts' from theirs (0 = off).
+  double split_ratio = 2.0;
+  /// Rule f: each part at least this share of the mesh's vertices.
+  double split_share = 0.01;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off
   bool cylinder_rule = true;    ///< rule c on/off
@@ -63,6 +70,7 @@ struct MergeResult {
   FaceLabels labels;                   ///< compacted
   std::vector<std::uint8_t> fracture;  ///< per merged face
   std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0, plane_merges = 0;
+  std::size_t plane_splits = 0;  ///< rule f
 };
 
 /// Merges `labels` (with `fracture` per face) by rules a–e; `positions`

@@ -92,7 +92,7 @@ struct StageCounts {
   std::size_t rough_patches_split = 0;
   std::size_t edge_strips_dissolved = 0;
   std::int32_t faces_before_merging = 0;
-  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0, plane_merges = 0;
+  std::size_t similar_merges = 0, enclosed_merges = 0, cylinder_merges = 0, splinter_merges = 0, plane_merges = 0, plane_splits = 0;
   std::size_t seam_vertices_moved = 0;     ///< by seam placement, step 2
   StageCounts& operator+=(const StageCounts& other);
 };

@@ -155,6 +155,7 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                        {"cylinder_merges", r.counts.cylinder_merges},
                        {"splinter_merges", r.counts.splinter_merges},
                        {"plane_merges", r.counts.plane_merges},
+                       {"plane_splits", r.counts.plane_splits},
                        {"seam_vertices_moved", r.counts.seam_vertices_moved}};
   json faces = json::array();
   for (const auto& f : r.faces)

@@ -49,6 +49,9 @@ void for_each_param(Params& p, Visit&& visit) {
   visit("plane_ratio", p.merging.plane_ratio,
         "narrow fracture faces merge when their union fits one plane within this many times the parts' RMS (0: off)");
   visit("plane_strip_rings", p.merging.strip_rings, "rings a fracture face must reach to be too wide for the plane rule");
+  visit("split_ratio", p.merging.split_ratio,
+        "wide fracture faces split in two when one plane fits them this many times worse than two (RMS; 0: off)");
+  visit("split_share", p.merging.split_share, "smallest part a fracture face splits into, as a share of the vertices");
   visit("rough_patch_factor", p.patches.factor,
         "original faces split off connected patches whose roughness exceeds this many times the threshold");
   visit("rough_patch_share", p.patches.min_share,
