@@ -21,8 +21,20 @@
 //     at the strip's corner do not: the union of an L is far off any one
 //     plane. Positions, not normals, and a ratio, not a length, so the
 //     rule reads the same at any relief and scale.
+//  f. beyond the paper, after the rest: a wide fracture face (not narrow
+//     in rule e's sense) that two planes fit far better than one is two
+//     breaks, and splits in two. Region growing crosses a ridge of 10–40°
+//     between two breaks where smoothing has made the turn gradual, and no
+//     rule above can take the faces apart again. Rule e's converse, in the
+//     same terms: the face's RMS distance from its least-squares plane
+//     against the larger of the two parts'. The parts come from two-plane
+//     k-means (started from four cuts through the centre, the best fit
+//     kept), each side kept to one connected region; a split that rule a
+//     or b would undo (normals under γ apart, a part touching no face but
+//     the other) is not made. Parts are split again until none splits.
 // Candidates are taken best first (smallest normal angle, for rule e the
-// smallest ratio, then ids), so the result is deterministic.
+// smallest ratio, then ids), and rule f walks faces by id, so the result
+// is deterministic.
 #pragma once
 
 #include "sherd/faces.h"
@@ -50,16 +62,21 @@ struct MergingParams {
   /// Default chosen on the benchmark sets (bench/README.md: 1.3–1.5 score
   /// alike, 2 joins true breaks).
   double plane_ratio = 1.5;
-  /// Rule e: a face is narrow when none of its vertices is this many rings
-  /// from another face. Default chosen on the benchmark sets (4–6 score
+  /// Rules e and f: a face is narrow when none of its vertices is this
+  /// many rings from another face. Default chosen on the benchmark sets (4–6 score
   /// alike; every fracture face costs ARI).
   int strip_rings = 5;
   /// Rule f (ours): a wide fracture face (one reaching `strip_rings`)
   /// splits in two when the RMS distance of its positions from its
   /// least-squares plane is at least this many times the larger of the two
-  /// parts' from theirs (0 = off).
+  /// parts' from theirs (0 = off). Any value over `plane_ratio` keeps rule
+  /// e's and f's verdicts apart; chosen on the benchmark sets
+  /// (bench/README.md: 2 and 2.5 score alike, 2 with the higher ARI; one
+  /// plane with relief reads 1.5–1.8).
   double split_ratio = 2.0;
-  /// Rule f: each part at least this share of the mesh's vertices.
+  /// Rule f: each part at least this share of the mesh's vertices (twice
+  /// `splinter_share`: a part must be a face, not a splinter; the facets
+  /// lost to a neighbouring break are 1–18 % of the vertices).
   double split_share = 0.01;
   bool similar_normals = true;  ///< rule a on/off (for ablations)
   bool enclosed_fracture = true;///< rule b on/off

@@ -48,7 +48,7 @@ void for_each_param(Params& p, Visit&& visit) {
         "faces smaller than this share of the vertices join their longest-seam neighbour (0: off)");
   visit("plane_ratio", p.merging.plane_ratio,
         "narrow fracture faces merge when their union fits one plane within this many times the parts' RMS (0: off)");
-  visit("plane_strip_rings", p.merging.strip_rings, "rings a fracture face must reach to be too wide for the plane rule");
+  visit("plane_strip_rings", p.merging.strip_rings, "rings a fracture face must reach to be wide: rule e joins narrower ones, rule f splits wider ones");
   visit("split_ratio", p.merging.split_ratio,
         "wide fracture faces split in two when one plane fits them this many times worse than two (RMS; 0: off)");
   visit("split_share", p.merging.split_share, "smallest part a fracture face splits into, as a share of the vertices");
