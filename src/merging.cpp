@@ -3,6 +3,7 @@
 #include "sherd/normals.h"
 
 #include <Eigen/Eigenvalues>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -47,6 +48,7 @@ struct Plane {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ(), longest = Eigen::Vector3d::UnitX(),
                   across = Eigen::Vector3d::UnitY();
   double rms = 0;
+  Plane() = default;
   explicit Plane(const Moments& m) {
     if (m.count < 3) return;
     centre = m.sum / m.count;
@@ -227,33 +229,47 @@ std::vector<std::uint8_t> two_plane_split(std::span<const std::uint32_t> members
     return m;
   };
   // k-planes (two), started from cuts through the centre across each of
-  // `directions` in-plane directions; the best fit wins.
-  std::vector<std::uint8_t> best;
-  double best_sum = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < directions; ++k) {
+  // `directions` in-plane directions, in parallel; the best fit wins. The
+  // planes are fitted on every stride-th member (members are in Morton
+  // order, so the sample covers the face evenly), at most `sampled` of
+  // them: two planes need no more, and on the whole face the fit cost a
+  // tenth of a 35k fragment's instructions.
+  constexpr std::size_t sampled = 2048;
+  const std::size_t stride = std::max<std::size_t>(1, n / sampled);
+  std::array<Plane, directions> first, second;
+  std::array<double, directions> sums;
+  tbb::parallel_for(0, directions, [&](int k) {
     const double angle = std::numbers::pi * k / directions;
     const Eigen::Vector3d cut = std::cos(angle) * whole.longest + std::sin(angle) * whole.across;
-    std::vector<std::uint8_t> side(n);
-    for (std::size_t i = 0; i < n; ++i) side[i] = (points[i] - whole.centre).dot(cut) > 0;
+    std::vector<std::uint8_t> side;
+    std::array<Moments, 2> m;
+    for (std::size_t i = 0; i < n; i += stride) {
+      side.push_back((points[i] - whole.centre).dot(cut) > 0);
+      m[side.back()].add(positions[members[i]]);
+    }
+    sums[k] = std::numeric_limits<double>::infinity();
     for (int it = 0; it < iterations; ++it) {
-      const auto m = side_moments(side);
-      if (m[0].count < 3 || m[1].count < 3) break;
+      if (m[0].count < 3 || m[1].count < 3) return;
       const Plane a(m[0]), b(m[1]);
       bool changed = false;
-      for (std::size_t i = 0; i < n; ++i) {
+      m = {};
+      for (std::size_t i = 0, j = 0; i < n; i += stride, ++j) {
         const std::uint8_t s = b.distance(points[i]) < a.distance(points[i]);
-        changed = changed || s != side[i];
-        side[i] = s;
+        changed = changed || s != side[j];
+        side[j] = s;
+        m[s].add(positions[members[i]]);
       }
       if (!changed) break;
     }
-    const auto m = side_moments(side);
-    if (m[0].count < 3 || m[1].count < 3) continue;
+    if (m[0].count < 3 || m[1].count < 3) return;
     const Plane a(m[0]), b(m[1]);
-    const double sum = m[0].count * a.rms * a.rms + m[1].count * b.rms * b.rms;
-    if (sum < best_sum) best_sum = sum, best = std::move(side);
-  }
-  if (best.empty()) return {};
+    first[k] = a, second[k] = b;
+    sums[k] = m[0].count * a.rms * a.rms + m[1].count * b.rms * b.rms;
+  });
+  const auto k = std::min_element(sums.begin(), sums.end()) - sums.begin();
+  if (!std::isfinite(sums[k])) return {};
+  std::vector<std::uint8_t> best(n);
+  for (std::size_t i = 0; i < n; ++i) best[i] = second[k].distance(points[i]) < first[k].distance(points[i]);
 
   // Each side keeps its largest connected region; the rest joins, ring by
   // ring, the side most of its settled neighbours are on.
