@@ -14,6 +14,12 @@
 namespace sherd {
 namespace {
 
+/// How many elements ahead the loops that gather or scatter through an
+/// input's order ask for the memory they will touch (__builtin_prefetch):
+/// in a shuffled file every such access is a cache miss, and a loop that
+/// waits for each in turn spends most of its time waiting.
+constexpr std::size_t ahead = 16;
+
 /// Spreads the low 21 bits of x so that two zero bits follow each (only 13
 /// are used, see spatial_order).
 std::uint64_t spread(std::uint64_t x) {
@@ -59,6 +65,7 @@ VertexOrder spatial_order(const Mesh& mesh) {
   // plenty for locality) above the 25-bit input index, so a plain integer
   // sort orders by cell, then by index.
   constexpr int index_bits = 25;
+  constexpr std::uint64_t index_mask = (std::uint64_t{1} << index_bits) - 1;
   if (n >= (std::size_t{1} << index_bits))
     throw InvalidInput(std::to_string(n) + " vertices, more than the " + std::to_string((1 << index_bits) - 1) +
                        " sherd analyses in one mesh");
@@ -89,7 +96,8 @@ VertexOrder spatial_order(const Mesh& mesh) {
   std::vector<std::uint32_t> internal(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      order.input_vertex[i] = static_cast<std::uint32_t>(keys[i] & ((std::uint64_t{1} << index_bits) - 1));
+      if (i + ahead < range.end()) __builtin_prefetch(&internal[keys[i + ahead] & index_mask], 1);
+      order.input_vertex[i] = static_cast<std::uint32_t>(keys[i] & index_mask);
       internal[order.input_vertex[i]] = static_cast<std::uint32_t>(i);
     }
   });
@@ -99,6 +107,8 @@ VertexOrder spatial_order(const Mesh& mesh) {
   std::vector<std::uint32_t> start(n + 1, 0), smallest(mesh.triangle_count());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangle_count(), 16384), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      if (t + ahead < range.end())
+        for (const std::uint32_t c : mesh.triangles[t + ahead]) __builtin_prefetch(&internal[c]);
       const Triangle& tri = mesh.triangles[t];
       smallest[t] = std::min({internal[tri[0]], internal[tri[1]], internal[tri[2]]});
     }
@@ -118,6 +128,10 @@ Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
   out.positions.resize(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      if (i + ahead < range.end()) {
+        __builtin_prefetch(&internal[order.input_vertex[i + ahead]], 1);
+        __builtin_prefetch(&mesh.positions[order.input_vertex[i + ahead]]);
+      }
       internal[order.input_vertex[i]] = static_cast<std::uint32_t>(i);
       out.positions[i] = mesh.positions[order.input_vertex[i]];
     }
@@ -125,6 +139,10 @@ Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
   out.triangles.resize(mesh.triangle_count());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.triangles.size(), 16384), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      // Two steps ahead: the triangle, then (once it has arrived) its corners.
+      if (t + 2 * ahead < range.end()) __builtin_prefetch(&mesh.triangles[order.input_triangle[t + 2 * ahead]]);
+      if (t + ahead < range.end())
+        for (const std::uint32_t c : mesh.triangles[order.input_triangle[t + ahead]]) __builtin_prefetch(&internal[c]);
       const Triangle& tri = mesh.triangles[order.input_triangle[t]];
       out.triangles[t] = {internal[tri[0]], internal[tri[1]], internal[tri[2]]};
     }

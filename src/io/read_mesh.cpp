@@ -253,7 +253,13 @@ void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face
   enum Verdict : std::uint8_t { keep, bad_corner, repeated_corner, zero_area };
   const auto verdict = std::make_unique_for_overwrite<Verdict[]>(triangles.size());  // every entry written
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16384), [&](const auto& range) {
+    // Corners asked for 16 triangles ahead (__builtin_prefetch), so that the
+    // cache misses overlap instead of coming one after another.
+    constexpr std::size_t ahead = 16;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      if (i + ahead < range.end())
+        for (const std::uint32_t c : triangles[i + ahead])
+          if (c < n) __builtin_prefetch(positions.data() + c);
       const Triangle t = triangles[i];
       verdict[i] = t[0] >= n || t[1] >= n || t[2] >= n               ? bad_corner
                    : t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ? repeated_corner
