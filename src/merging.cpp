@@ -35,11 +35,11 @@ struct Moments {
   /// covariance's smallest and largest eigenvalues.
   [[nodiscard]] std::pair<double, double> plane_rms_and_extent() const {
     if (count < 3) return {0, 0};
-    const Eigen::Vector3d mean = sum / count;
-    const Eigen::Matrix3d covariance = outer / count - mean * mean.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance(), Eigen::EigenvaluesOnly);
     return {std::sqrt(std::max(solver.eigenvalues()[0], 0.0)), std::sqrt(std::max(solver.eigenvalues()[2], 0.0))};
   }
+  [[nodiscard]] Eigen::Vector3d mean() const { return sum / count; }
+  [[nodiscard]] Eigen::Matrix3d covariance() const { return outer / count - mean() * mean().transpose(); }
 };
 
 /// A least-squares plane: centroid, unit normal, and the two in-plane axes
@@ -51,9 +51,8 @@ struct Plane {
   Plane() = default;
   explicit Plane(const Moments& m) {
     if (m.count < 3) return;
-    centre = m.sum / m.count;
-    const Eigen::Matrix3d covariance = m.outer / m.count - centre * centre.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    centre = m.mean();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m.covariance());
     normal = solver.eigenvectors().col(0), across = solver.eigenvectors().col(1), longest = solver.eigenvectors().col(2);
     rms = std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
   }

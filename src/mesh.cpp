@@ -17,11 +17,12 @@ Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge
 Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vector<std::uint8_t>* boundary_edge,
                       std::vector<std::uint32_t>* across) {
   const std::size_t n = mesh.vertex_count();
-  // Row v starts as the other two corners of each of v's triangles, at
-  // twice v's offset among the triangle rows: filled in parallel, then
-  // sorted and deduplicated in place and compacted, all in flat arrays.
-  // (The raw rows are scratch, written before they are read: left
-  // uninitialised, not zeroed first.)
+  // Row v's distinct neighbours are written at twice v's offset among the
+  // triangle rows (room for the other two corners of each of v's
+  // triangles), in parallel, then compacted, all in flat arrays. A simple
+  // row is sorted as keys in a small buffer (below); any other is sorted
+  // and deduplicated in place. (The raw rows are scratch, written before
+  // they are read: left uninitialised, not zeroed first.)
   const std::vector<std::uint32_t>& count = triangles_of_vertex.offsets;
   const auto raw = std::make_unique_for_overwrite<std::uint32_t[]>(2 * std::size_t{count[n]});
   std::vector<std::uint32_t> unique_count(n, 0);

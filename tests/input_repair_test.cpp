@@ -6,6 +6,7 @@
 // into exactly the box, and so is the box turned inside out; an open sheet
 // keeps the orientation most of its triangles had.
 #include "sherd/input_repair.h"
+#include "sherd/vertex_order.h"
 
 #include "sherd/pipeline.h"
 
@@ -99,6 +100,9 @@ TEST(InputRepair, CopiesWeldInACellCrowdedByAFarAwayTriangle) {
   for (float x : {1e6f, 1e6f + 1, 1e6f}) loose.positions.push_back(Vec3(x, x == 1e6f ? 0.0f : 1.0f, 0.0f));
   loose.positions[far + 2].y() = 1.0f, loose.positions[far + 2].z() = 1.0f;
   loose.triangles.push_back({far, far + 1, far + 2});
+  const VertexOrder order = spatial_order(loose);
+  ASSERT_FALSE(order.shared_cells.empty());
+  ASSERT_GE(order.shared_cells.front()[1] - order.shared_cells.front()[0], 36u);  // one cell, beyond pairwise
   const RepairedMesh welded = weld_coincident_vertices(loose);
   EXPECT_EQ(welded.welded_vertices, 36u - 8u);
   ASSERT_EQ(welded.mesh.vertex_count(), 8u + 3u);
