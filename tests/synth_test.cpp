@@ -256,6 +256,25 @@ TEST(Synth, OneSeedIsOnePhysicalFragmentAtAnyResolution) {
   EXPECT_NEAR(fine.abrasion_length / coarse.abrasion_length, 1.0, 0.05);
 }
 
+TEST(Synth, OneSeedHasTheSameFacetsAtAnyResolution) {
+  // The smallest facet is a size of the fragment too: min_facet_vertices at
+  // the reference resolution. This abraded brick (the CLI's brick_abraded_2
+  // of seed 7) has 8 facets at the reference 6000 vertices; counted in the
+  // mesh's own vertices, at 24000 a sliver of 15 vertices where a break meets
+  // a rounded crease was a ninth.
+  SynthParams p = params_for(SynthObject::brick, 56000170);
+  p.reference_vertices = 6000;
+  p.abrasion_radius = 2.5;
+  const SynthFragment coarse = make_fragment(p);
+  p.target_vertices *= 4;
+  const SynthFragment fine = make_fragment(p);
+  EXPECT_EQ(coarse.facets.size(), 8u);
+  EXPECT_EQ(fine.facets.size(), coarse.facets.size());
+  const double finer = static_cast<double>(fine.mesh.vertex_count()) / 6000.0;
+  for (const SynthFacet& facet : fine.facets)
+    EXPECT_GE(static_cast<double>(facet.vertex_count), std::ceil(10 * finer)) << facet.name;
+}
+
 TEST(Synth, IrregularTriangulationVariesValencesAndStaysManifold) {
   SynthParams p = params_for(SynthObject::bowl);
   const auto valence_spread = [](const Mesh& m) {

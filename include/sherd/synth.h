@@ -100,7 +100,11 @@ struct SynthParams {
   /// Connected label regions with fewer vertices than this join the
   /// neighbouring facet they share most edges with: slivers where a
   /// labelling boundary meets a crease, too small for any segmenter (the
-  /// paper's noise-face size K = 10). Default 10.
+  /// paper's noise-face size K = 10). Counted at `reference_vertices`, like
+  /// the abrasion and the noise: a fragment meshed at 50 times the
+  /// reference vertices keeps regions of at least 50 times this many, so
+  /// the same fragment has the same facets at any resolution; never fewer
+  /// than this many vertices of the mesh itself. Default 10.
   std::size_t min_facet_vertices = 10;
 };
 

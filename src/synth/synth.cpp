@@ -20,7 +20,8 @@
 //     triangle.
 //  5. Optionally the triangulation is made irregular (tangential jitter,
 //     1→3 splits), then every vertex takes the label of the active term;
-//     label regions under min_facet_vertices join their main neighbour, and
+//     label regions under min_facet_vertices (counted at the reference
+//     resolution) join their main neighbour, and
 //     each connected region of a term is one facet.
 //  6. Scanner noise moves vertices along their normals; labels and triangles
 //     are those of the clean mesh.
@@ -882,7 +883,14 @@ SynthFragment make_fragment(const SynthParams& params) {
   out.voxel_size = pass.voxel;
   out.abrasion_length = pass.abrasion;
   out.attempts = attempts;
-  label_facets(fragment, names, pass.abrasion, params.min_facet_vertices, out);
+  // The smallest facet is a physical size, like the abrasion and the noise:
+  // min_facet_vertices at the reference resolution (and never fewer
+  // vertices than that here), so a finer mesh of the same fragment does not
+  // gain facets that hold a vertex or two at the reference resolution.
+  const double finer = static_cast<double>(out.mesh.vertex_count()) / static_cast<double>(params.reference_vertices);
+  const auto min_facet = std::max(params.min_facet_vertices,
+                                  static_cast<std::size_t>(std::ceil(static_cast<double>(params.min_facet_vertices) * finer)));
+  label_facets(fragment, names, pass.abrasion, min_facet, out);
 
   if (params.noise_amplitude > 0) {
     std::mt19937_64 noise = make_stream(params.seed, Stream::noise);
