@@ -96,6 +96,7 @@ void expect_perfect(const EvalScores& s) {
   EXPECT_DOUBLE_EQ(s.edge_recall, 1.0);
   EXPECT_DOUBLE_EQ(s.edge_f1, 1.0);
   EXPECT_DOUBLE_EQ(s.outline_recall, 1.0);
+  EXPECT_DOUBLE_EQ(s.typed_outline_recall, 1.0);
   EXPECT_EQ(s.faces_found, s.faces_true);
   EXPECT_EQ(s.fracture_faces_found, s.fracture_faces_true);
 }
@@ -132,6 +133,7 @@ TEST(Eval, TrivialLabellingScoresBadly) {
   EXPECT_DOUBLE_EQ(s.edge_precision, 0.0);
   EXPECT_DOUBLE_EQ(s.edge_f1, 0.0);
   EXPECT_DOUBLE_EQ(s.outline_recall, 0.0);
+  EXPECT_DOUBLE_EQ(s.typed_outline_recall, 0.0);
   EXPECT_EQ(s.faces_found, 1u);
   EXPECT_EQ(s.fracture_faces_found, 0u);
   // Facet 0 (40 of 80 vertices) is the best match of the single segment.
@@ -229,6 +231,25 @@ TEST(Eval, EdgeToleranceDecidesWhetherAShiftedEdgeMatches) {
   EXPECT_DOUBLE_EQ(tight.outline_recall, 0.5);
 }
 
+TEST(Eval, TypedOutlineRecallNeedsTheSeamBetweenTypes) {
+  // Truth: original x < 5, fracture x >= 5; true outline points are
+  // columns 4 and 5. The prediction splits a fracture strip 3 <= x < 5 off
+  // the original side: its seam with the break (columns 4, 5) is an edge
+  // where the true outline is, but between two fracture faces; the
+  // original–fracture seam it draws is columns 2 and 3. ℓ ≈ 1.13.
+  const Mesh m = grid(10, 8);
+  const Labels truth = label_grid(m, [](float x, float) { return std::pair{x < 5 ? 0 : 1, x >= 5}; });
+  const Labels strip = label_grid(m, [](float x, float) { return std::pair{x < 3 ? 0 : x < 5 ? 1 : 2, x >= 3}; });
+  const auto edge = edge_points(m, strip.facet);
+  const auto score = [&](double tolerance) {
+    return evaluate_labels(m, truth, strip.facet, strip.fracture, edge, {.edge_tolerance = tolerance});
+  };
+  EXPECT_DOUBLE_EQ(score(0.5).outline_recall, 1.0);
+  EXPECT_DOUBLE_EQ(score(0.5).typed_outline_recall, 0.0);  // column 3 is a unit from column 4
+  EXPECT_DOUBLE_EQ(score(1).typed_outline_recall, 0.5);    // reaches column 4, not 5
+  EXPECT_DOUBLE_EQ(score(2).typed_outline_recall, 1.0);
+}
+
 TEST(Eval, UnreferencedVerticesAreNotScored) {
   Mesh m = grid(10, 8);
   Labels truth = three_facets(m);
@@ -319,7 +340,7 @@ TEST(Eval, PredictionWithoutFractureOrEdgeGetsTheOtherScoresAndANote) {
   EXPECT_FALSE(to_json(full).contains("notes"));
 
   const std::vector<std::string> fracture_scores{"fracture_balanced_accuracy", "fracture_iou",
-                                                 "fracture_faces_found"};
+                                                 "fracture_faces_found", "typed_outline_recall"};
   const std::vector<std::string> edge_scores{"edge_points_found", "edge_precision", "edge_recall", "edge_f1",
                                              "outline_recall"};
   const auto full_fields = score_fields(full);
@@ -496,7 +517,7 @@ TEST_F(EvalCli, PredictionWithoutEdgeOrFractureGetsTheOtherScoresAndANote) {
       EXPECT_EQ(value, whole.at(key)) << name << ": " << key;
       ++compared;
     }
-    EXPECT_EQ(compared, whole.size() - (name == "no_edge" ? 5 : 3)) << name;
+    EXPECT_EQ(compared, whole.size() - (name == "no_edge" ? 5 : 4)) << name;
   }
   EXPECT_FALSE(json("no_edge.json").at("scores").contains("edge_f1"));
   EXPECT_FALSE(json("no_fracture.json").at("scores").contains("fracture_iou"));

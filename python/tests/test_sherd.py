@@ -304,7 +304,7 @@ def test_evaluate_matches_sherd_eval(brick, tmp_path):
 
 @pytest.mark.parametrize("missing, left_out", [
     ("edge", {"edge_points_found", "edge_precision", "edge_recall", "edge_f1", "outline_recall"}),
-    ("fracture", {"fracture_balanced_accuracy", "fracture_iou", "fracture_faces_found"}),
+    ("fracture", {"fracture_balanced_accuracy", "fracture_iou", "fracture_faces_found", "typed_outline_recall"}),
 ])
 def test_evaluate_scores_whatever_the_prediction_carries(brick, missing, left_out):
     """Without edge (or fracture), the other scores are those of the whole

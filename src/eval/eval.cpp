@@ -191,7 +191,7 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   scores.mean_edge_length = mean_edge_length(mesh, neighbours);
   scores.edge_tolerance = params.edge_tolerance;
 
-  std::vector<std::uint32_t> scored, true_edges, true_outline, found_edges;
+  std::vector<std::uint32_t> scored, true_edges, true_outline, found_edges, found_outline;
   std::size_t true_fracture = 0, found_fracture = 0, both_fracture = 0;
   for (std::uint32_t v = 0; v < n; ++v) {
     if (neighbours.degree(v) == 0) continue;
@@ -202,6 +202,10 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
     both_fracture += gt_fracture[v] != 0 && fracture[v] != 0;
     if (edge[v]) found_edges.push_back(v);
     const auto ring = neighbours[v];
+    if (std::any_of(ring.begin(), ring.end(), [&](std::uint32_t u) {
+          return segment[u] != segment[v] && (fracture[u] != 0) != (fracture[v] != 0);
+        }))
+      found_outline.push_back(v);
     if (std::any_of(ring.begin(), ring.end(), [&](std::uint32_t u) { return gt_facet[u] != gt_facet[v]; })) {
       true_edges.push_back(v);
       if (std::any_of(ring.begin(), ring.end(),
@@ -239,6 +243,8 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   scores.edge_f1 = pr > 0 ? 2 * scores.edge_precision * scores.edge_recall / pr : 0.0;
   scores.outline_recall =
       ratio(count_near(mesh, true_outline, found_edges, radius), true_outline.size(), 1.0);
+  scores.typed_outline_recall =
+      ratio(count_near(mesh, true_outline, found_outline, radius), true_outline.size(), 1.0);
   return scores;
 }
 
@@ -276,6 +282,7 @@ std::vector<TaggedField> all_fields(const EvalScores& s) {
       {{"edge_f1", "edge F1", s.edge_f1, false}, edges},
       {{"outline_points_true", "outline points true", count(s.outline_points_true), true}, segments},
       {{"outline_recall", "outline recall", s.outline_recall, false}, edges},
+      {{"typed_outline_recall", "typed outline recall", s.typed_outline_recall, false}, fracture},
       {{"mean_edge_length", "mean edge length", s.mean_edge_length, false}, segments},
       {{"edge_tolerance", "edge tolerance (mean edge lengths)", s.edge_tolerance, false}, segments},
   };

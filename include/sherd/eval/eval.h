@@ -98,6 +98,13 @@ struct EvalScores {
   /// Share of true outline points within tolerance of a predicted edge point;
   /// 1 when the fragment has no outline (nothing to miss).
   double outline_recall = 1;
+  /// Share of true outline points within tolerance of a predicted outline
+  /// point: a vertex with a 1-ring neighbour in another face of the other
+  /// predicted type. Stricter than outline_recall, which any predicted edge
+  /// satisfies: a fracture–fracture seam beside the true outline (a strip
+  /// split off along a break's edge) counts there, not here. 1 when the
+  /// fragment has no outline.
+  double typed_outline_recall = 1;
 
   double mean_edge_length = 0;  ///< ℓ of the ground-truth mesh
   double edge_tolerance = 0;    ///< EvalParams::edge_tolerance used, in ℓ
