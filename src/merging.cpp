@@ -375,19 +375,85 @@ std::size_t split_two_plane_faces(FaceLabels& labels, std::vector<std::uint8_t>&
   return splits;
 }
 
-}  // namespace
-
-MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
-                        std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
-                        std::span<const std::uint8_t> rough, const MergingParams& params) {
+/// The forest of `labels`' faces, each its own set, with its normal sum,
+/// size and position moments.
+FaceForest forest_of(const FaceLabels& labels, std::span<const std::uint8_t> fracture, std::span<const Vec3> positions,
+                     std::span<const Vec3> vertex_normals) {
   std::vector<Vec3> sums(labels.count, Vec3::Zero());
   std::vector<float> sizes(labels.count, 0.0f);
   std::vector<Moments> moments(labels.count);
   for (std::size_t v = 0; v < labels.face_of_vertex.size(); ++v)
     if (const std::int32_t f = labels.face_of_vertex[v]; f >= 0)
       sums[f] += vertex_normals[v], sizes[f] += 1, moments[f].add(positions[v]);
-  const double total_vertices = std::accumulate(sizes.begin(), sizes.end(), 0.0);
-  FaceForest forest(std::move(sums), std::move(sizes), std::move(moments), fracture);
+  return FaceForest(std::move(sums), std::move(sizes), std::move(moments), fracture);
+}
+
+/// `labels` with every face replaced by its root in `forest`.
+FaceLabels with_roots(const FaceLabels& labels, FaceForest& forest) {
+  FaceLabels current = labels;
+  for (std::int32_t& f : current.face_of_vertex)
+    if (f >= 0) f = static_cast<std::int32_t>(forest.find(f));
+  return current;
+}
+
+/// Rule e, one pass: adjacent fracture faces, a narrow one with a narrow
+/// one or (`onto_wide`) a narrow one with a wide one, merge when their
+/// union lies on one plane about as closely as its parts: its RMS distance
+/// from its least-squares plane at most `plane_ratio` times the larger of
+/// the two narrow parts' (a narrow part's against a wide one: the wide
+/// one's, the plane it joins). The flattest union first, one merge per
+/// face and pass (a grown face has a new plane). Returns the merges.
+std::size_t join_plane_pieces(const FaceLabels& labels, const Csr& neighbours, std::span<const Seam> seams,
+                              FaceForest& forest, const MergingParams& params, bool onto_wide) {
+  const std::vector<std::uint8_t> wide = wide_faces(with_roots(labels, forest), neighbours, params.strip_rings);
+  std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
+  for (const Seam& s : seams) {
+    if (!forest.fracture(s.a) || !forest.fracture(s.b) || (wide[s.a] && wide[s.b])) continue;
+    if ((wide[s.a] || wide[s.b]) && !onto_wide) continue;
+    Moments both = forest.moments(s.a);
+    both += forest.moments(s.b);
+    const auto [rms, extent] = both.plane_rms_and_extent();
+    // Parts flat to rounding (a test's exact plane) count as a millionth
+    // of the union's extent off their plane.
+    const auto part_rms = [&](std::uint32_t f, std::uint32_t other) {
+      return wide[other] ? 0.0 : forest.moments(f).plane_rms_and_extent().first;
+    };
+    const double parts = std::max({part_rms(s.a, s.b), part_rms(s.b, s.a), 1e-6 * extent});
+    const double ratio = rms / parts;
+    if (ratio <= params.plane_ratio) candidates.emplace_back(ratio, s.a, s.b);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::uint8_t> grew(labels.count, 0);
+  std::size_t m = 0;
+  for (const auto& [ratio, a, b] : candidates) {
+    if (grew[a] || grew[b]) continue;
+    forest.unite(a, b);
+    grew[a] = grew[b] = 1;
+    ++m;
+  }
+  return m;
+}
+
+/// `labels` compacted to the roots of `forest`, the types following.
+void settle(FaceLabels& labels, std::vector<std::uint8_t>& fracture, FaceForest& forest) {
+  std::vector<std::uint8_t> root_type(labels.count);
+  for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f) root_type[f] = forest.fracture(forest.find(f));
+  labels = with_roots(labels, forest);
+  std::vector<std::int32_t> before = labels.face_of_vertex;
+  compact_labels(labels);  // keeps the first-vertex order
+  fracture.assign(labels.count, 0);
+  for (std::size_t v = 0; v < before.size(); ++v)
+    if (before[v] >= 0) fracture[labels.face_of_vertex[v]] = root_type[before[v]];
+}
+
+}  // namespace
+
+MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
+                        std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
+                        std::span<const std::uint8_t> rough, const MergingParams& params) {
+  FaceForest forest = forest_of(labels, fracture, positions, vertex_normals);
+  const double total_vertices = static_cast<double>(
+      std::count_if(labels.face_of_vertex.begin(), labels.face_of_vertex.end(), [](std::int32_t f) { return f >= 0; }));
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
 
@@ -458,53 +524,29 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
       if (m) continue;
     }
     if (params.plane_ratio > 0) {
-      // Rule e: narrow fracture pieces of one break plane, the flattest
-      // union first.
-      FaceLabels current = labels;
-      for (std::int32_t& f : current.face_of_vertex)
-        if (f >= 0) f = static_cast<std::int32_t>(forest.find(f));
-      const std::vector<std::uint8_t> wide = wide_faces(current, neighbours, params.strip_rings);
-      std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
-      for (const Seam& s : seams) {
-        if (!forest.fracture(s.a) || !forest.fracture(s.b) || wide[s.a] || wide[s.b]) continue;
-        Moments both = forest.moments(s.a);
-        both += forest.moments(s.b);
-        const auto [rms, extent] = both.plane_rms_and_extent();
-        // Parts flat to rounding (a test's exact plane) count as a
-        // millionth of the union's extent off their plane.
-        const double parts = std::max({forest.moments(s.a).plane_rms_and_extent().first,
-                                       forest.moments(s.b).plane_rms_and_extent().first, 1e-6 * extent});
-        const double ratio = rms / parts;
-        if (ratio <= params.plane_ratio) candidates.emplace_back(ratio, s.a, s.b);
-      }
-      std::sort(candidates.begin(), candidates.end());
-      std::vector<std::uint8_t> grew(labels.count, 0);
-      std::size_t m = 0;
-      for (const auto& [ratio, a, b] : candidates) {
-        // One merge per face and pass: a grown face has a new plane.
-        if (grew[a] || grew[b]) continue;
-        forest.unite(a, b);
-        grew[a] = grew[b] = 1;
-        ++m;
-      }
+      const std::size_t m = join_plane_pieces(labels, neighbours, seams, forest, params, false);
       result.plane_merges += m;
       if (m) continue;
     }
     break;
   }
-
   result.labels = labels;
-  for (std::int32_t& f : result.labels.face_of_vertex)
-    if (f >= 0) f = static_cast<std::int32_t>(forest.find(f));
-  // Types follow the roots; compact keeps the first-vertex order.
-  std::vector<std::uint8_t> root_type(labels.count);
-  for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f) root_type[f] = forest.fracture(forest.find(f));
-  std::vector<std::int32_t> before = result.labels.face_of_vertex;
-  compact_labels(result.labels);
-  result.fracture.assign(result.labels.count, 0);
-  for (std::size_t v = 0; v < before.size(); ++v)
-    if (before[v] >= 0) result.fracture[result.labels.face_of_vertex[v]] = root_type[before[v]];
+  settle(result.labels, result.fracture, forest);
   result.plane_splits = split_two_plane_faces(result.labels, result.fracture, positions, vertex_normals, neighbours, params);
+  // Rule e once more, onto the wide faces rule f has left each on its own
+  // plane: the narrow pieces along a break's edge (a strip region growing
+  // cut off, a rounding typed fracture) join the break they lie on. Before
+  // rule f they would join a face that still holds two breaks, and keep it
+  // from splitting.
+  if (params.plane_ratio > 0) {
+    FaceForest split = forest_of(result.labels, result.fracture, positions, vertex_normals);
+    std::vector<std::uint32_t> split_seam = seam_vertices(result.labels, neighbours);
+    while (const std::size_t m = join_plane_pieces(result.labels, neighbours,
+                                                   current_seams(result.labels, neighbours, rough, split, split_seam), split,
+                                                   params, true))
+      result.plane_merges += m;
+    settle(result.labels, result.fracture, split);
+  }
   return result;
 }
 

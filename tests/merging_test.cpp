@@ -315,5 +315,65 @@ TEST(Merging, FlatOrGentlyBentBreakStaysOneFaceUnderRuleF) {
   EXPECT_EQ(BentBreak(10.0).split(1, {.gamma = 5}).labels.count, 3);
 }
 
+
+/// A break's edge at the analysis scale: a 30×20 grid, rows 0..1 and
+/// columns 0..1 an original face, rows 2..3 a narrow fracture strip (a
+/// rounding typed fracture, or a piece region growing cut off), rows 4..19
+/// the break, a wide fracture face; the strip's and the break's relief a checkerboard
+/// of ±0.05. The strip's normals are tilted 35° about its length (over γ:
+/// rule a does not join it). `rise` lifts rows 0..3 with that slope
+/// towards row 0; `fold` bends everything right of column 15 up by that
+/// slope, and then the strip ends at column 12 (the break takes rows 2..3
+/// beyond it), so that it lies on the left half.
+struct BreakEdge {
+  BreakEdge(double rise, double fold = 0)
+      : g(test::grid(30, 20, 1.0, [rise, fold](int i, int j) {
+          return (j >= 2 ? ((i + j) % 2 ? -0.05 : 0.05) : 0.0) + (j < 4 ? rise * (4 - j) : 0.0) +
+                 (i > 15 ? fold * (i - 15) : 0.0);
+        })) {
+    const int strip_end = fold > 0 ? 12 : 29;
+    labels = g.labels([strip_end](int i, int j) { return i <= 1 || j <= 1 ? 0 : j <= 3 && i <= strip_end ? 1 : 2; });
+    normals = g.normals();
+    const float tilt = 35.0f * std::numbers::pi_v<float> / 180.0f;
+    for (std::uint32_t v = 0; v < g.size(); ++v)
+      if (labels.face_of_vertex[v] == 1) normals[v] = Vec3(0, std::sin(tilt), std::cos(tilt));
+  }
+  [[nodiscard]] MergeResult merge(const MergingParams& params = {}) const {
+    return merge_faces(labels, std::vector<std::uint8_t>{0, 1, 1}, g.mesh.positions, normals, g.neighbours,
+                       std::vector<std::uint8_t>(g.size(), 1), params);
+  }
+  test::Grid g;
+  FaceLabels labels;
+  std::vector<Vec3> normals;
+};
+
+TEST(Merging, NarrowPieceOnAWideBreaksPlaneJoinsItByRuleE) {
+  // The strip lies on the break's plane: their union is about as far off
+  // one plane as the break alone: one break face beside the original one.
+  // Rule e off, or with narrow pieces joined to narrow ones only,
+  // the strip stays a face of its own.
+  const BreakEdge flat(0.0, 0.0);
+  const MergeResult r = flat.merge();
+  EXPECT_EQ(r.labels.count, 2);
+  EXPECT_EQ(r.plane_merges, 1u);
+  EXPECT_EQ(r.labels.face_of_vertex[flat.g.at(10, 2)], r.labels.face_of_vertex[flat.g.at(10, 10)]);
+  EXPECT_EQ(flat.merge({.plane_ratio = 0}).labels.count, 3);
+  // Rising at 45° the strip is a break of its own meeting this one at a
+  // corner: the union is far off any one plane.
+  EXPECT_EQ(BreakEdge(1.0, 0.0).merge().labels.count, 3);
+}
+
+TEST(Merging, NarrowPieceJoinsTheBreakAfterRuleFSplitsIt) {
+  // Folded by 40° at column 15, the break is two planes, and rule f splits
+  // it; then the strip joins the left part, whose plane it lies on. Faces:
+  // the original one and the two breaks.
+  const BreakEdge folded(0.0, std::tan(40.0 * std::numbers::pi / 180.0));
+  const MergeResult r = folded.merge();
+  EXPECT_EQ(r.plane_splits, 1u);
+  EXPECT_EQ(r.labels.count, 3);
+  EXPECT_EQ(r.labels.face_of_vertex[folded.g.at(5, 2)], r.labels.face_of_vertex[folded.g.at(5, 10)]);
+  EXPECT_NE(r.labels.face_of_vertex[folded.g.at(5, 10)], r.labels.face_of_vertex[folded.g.at(25, 10)]);
+}
+
 }  // namespace
 }  // namespace sherd

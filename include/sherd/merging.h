@@ -20,7 +20,13 @@
 //     their positions still lie on the break's plane. Two breaks meeting
 //     at the strip's corner do not: the union of an L is far off any one
 //     plane. Positions, not normals, and a ratio, not a length, so the
-//     rule reads the same at any relief and scale.
+//     rule reads the same at any relief and scale. After rule f, once more
+//     with the wide faces too: a narrow fracture face joins an adjacent
+//     wide one when their union lies on one plane about as closely as the
+//     wide face alone — the strips along a break's edge (a piece region
+//     growing cut off, a rounding typed fracture) join the break they lie
+//     on. Not before rule f: joined to a face that still holds two breaks,
+//     a strip lies on neither plane and keeps the face from splitting.
 //  f. beyond the paper, after the rest: a wide fracture face (not narrow
 //     in rule e's sense) that two planes fit far better than one is two
 //     breaks, and splits in two. Region growing crosses a ridge of 10–40°
@@ -58,7 +64,9 @@ struct MergingParams {
   double splinter_share = 0.005;
   /// Rule e (ours): two adjacent fracture faces, both narrow, merge when
   /// the RMS distance of their union's positions from its least-squares
-  /// plane is at most this many times the larger of the parts' (0 = off).
+  /// plane is at most this many times the larger of the parts'; after rule
+  /// f, a narrow one and a wide one when it is at most this many times the
+  /// wide one's (0 = off).
   /// Default chosen on the benchmark sets (bench/README.md: 1.3–1.5 score
   /// alike, 2 joins true breaks).
   double plane_ratio = 1.5;
@@ -90,7 +98,7 @@ struct MergeResult {
   std::size_t plane_splits = 0;  ///< rule f
 };
 
-/// Merges `labels` (with `fracture` per face) by rules a–e; `positions`
+/// Merges `labels` (with `fracture` per face) by rules a–f; `positions`
 /// are those the normals were computed from (the smoothed ones).
 [[nodiscard]] MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
                                       std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
