@@ -2,13 +2,13 @@
 # The resolution sweep: the same fragments at several resolutions, scored
 # against their true labels, with the time and peak memory of segmenting
 # each. Synthetic: `sherd synth` abraded+noisy, 2 per object (seed 11), at
-# each size (1 per object above 1M) — abrasion and noise are lengths of the fragment, so every size
-# is the same physical fragment. Real: brick_part02.labelled.ply subdivided
+# each size — abrasion, noise and the smallest facet are sizes of the
+# fragment, so every size is the same physical fragment with the same facets. Real: brick_part02.labelled.ply subdivided
 # 1–3 times with noise of 0.05 of its edge length (sherd_bench_subdivide).
 # Prints the markdown tables of bench/README.md.
 #   bash bench/run_resolution.sh [BUILD_DIR] [SETS_DIR] [SIZES...]
 # SETS_DIR keeps the generated sets between runs (generating the 1M set
-# takes about 12 minutes here). Extra flags for `sherd segment` in
+# takes about 4 minutes here, the 4M set about an hour). Extra flags for `sherd segment` in
 # SHERD_FLAGS, e.g. SHERD_FLAGS="--analysis-vertices 20000".
 set -euo pipefail
 build=${1:-build}
@@ -49,20 +49,19 @@ vertices = statistics.median(r["vertices"] for r in rows)
 h = statistics.median(json.load(open(p))["scale"]["analysis_edge_length"] / json.load(open(p))["mesh"]["mean_edge_length"]
                       for p in glob.glob(os.path.join(pred, "*.json")))
 print(f"| {label} | {n} | {vertices:,.0f} | {h:.2f} | {mean('fracture_balanced_accuracy'):.3f} | "
-      f"{mean('adjusted_rand_index'):.3f} | {mean('outline_recall'):.3f} | {100 * within:.0f} % | "
+      f"{mean('adjusted_rand_index'):.3f} | {mean('outline_recall'):.3f} | {mean('typed_outline_recall'):.3f} | "
+      f"{100 * within:.0f} % | "
       f"{statistics.median(walls):.2f} s | {max(peaks):.0f} MiB |")
 PY
 }
 
-header='| set | fragments | median vertices | analysis edge / ℓ | fracture bAcc | ARI | outline recall | faces ±1 | time per fragment (median) | peak RSS (max) |'
-rule='|---|---|---|---|---|---|---|---|---|---|'
+header='| set | fragments | median vertices | analysis edge / ℓ | fracture bAcc | ARI | outline recall | typed outline recall | faces ±1 | time per fragment (median) | peak RSS (max) |'
+rule='|---|---|---|---|---|---|---|---|---|---|---|'
 echo "$header"
 echo "$rule"
 for n in "${sizes[@]}"; do
-  count=2
-  [ "$n" -le 1000000 ] || count=1
   [ -f "$sets/synth$n/manifest.json" ] ||
-    "$build/sherd" synth -o "$sets/synth$n" --levels abraded+noisy --count $count --seed 11 --vertices "$n" >/dev/null
+    "$build/sherd" synth -o "$sets/synth$n" --levels abraded+noisy --count 2 --seed 11 --vertices "$n" >/dev/null
   row "synthetic, $n" "$sets/synth$n"
 done
 if [ -f "$real" ]; then
