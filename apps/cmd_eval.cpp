@@ -284,6 +284,7 @@ void run_folders(const EvalOptions& options) {
     write_json(options.json, {{"ground_truth", options.ground_truth.string()},
                               {"prediction", options.prediction.string()},
                               {"edge_tolerance", options.params.edge_tolerance},
+                              {"edge_tolerance_length", options.params.edge_tolerance_length},
                               {"fragments", std::move(fragments)},
                               {"failed", failed},
                               {"mean", to_json(mean)},
@@ -307,6 +308,12 @@ void add_eval_command(CLI::App& app) {
   command
       ->add_option("--edge-tolerance", options->params.edge_tolerance,
                    "edge points match within this many mean edge lengths")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--edge-tolerance-length", options->params.edge_tolerance_length,
+                   "edge points match within this distance in the mesh's units instead (0: use --edge-tolerance): "
+                   "one physical tolerance for the same fragment at any resolution")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->callback([options] {

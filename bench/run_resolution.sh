@@ -24,9 +24,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # Segments every mesh of SET one process at a time under /usr/bin/time,
-# scores the set and prints one table row.
+# scores the set and prints one table row; with LENGTH, typed outline recall
+# is also scored within LENGTH in the mesh's units (one physical tolerance
+# at every size).
 row() {
-  local label=$1 set=$2
+  local label=$1 set=$2 length=${3:-0}
   rm -rf "$work/pred" "$work/times"
   mkdir -p "$work/pred" "$work/times"
   for f in "$set"/*.ply; do
@@ -34,10 +36,12 @@ row() {
       "$build/sherd" segment -q "$f" -o "$work/pred" ${SHERD_FLAGS:-} >/dev/null
   done
   "$build/sherd" eval "$set" "$work/pred" --json "$work/scores.json" >/dev/null
-  python3 - "$label" "$work/scores.json" "$work/times" "$work/pred" <<'PY'
+  "$build/sherd" eval "$set" "$work/pred" --edge-tolerance-length "$length" --json "$work/fixed.json" >/dev/null
+  python3 - "$label" "$work/scores.json" "$work/times" "$work/pred" "$work/fixed.json" <<'PY'
 import glob, json, os, statistics, sys
-label, scores, times, pred = sys.argv[1:5]
+label, scores, times, pred, fixed = sys.argv[1:6]
 rows = [f["scores"] for f in json.load(open(scores))["fragments"]]
+fixed_rows = [f["scores"] for f in json.load(open(fixed))["fragments"]]
 n = len(rows)
 mean = lambda k: sum(r[k] for r in rows) / n
 within = sum(abs(r["faces_found"] - r["faces_true"]) <= 1 for r in rows) / n
@@ -50,19 +54,29 @@ h = statistics.median(json.load(open(p))["scale"]["analysis_edge_length"] / json
                       for p in glob.glob(os.path.join(pred, "*.json")))
 print(f"| {label} | {n} | {vertices:,.0f} | {h:.2f} | {mean('fracture_balanced_accuracy'):.3f} | "
       f"{mean('adjusted_rand_index'):.3f} | {mean('outline_recall'):.3f} | {mean('typed_outline_recall'):.3f} | "
-      f"{100 * within:.0f} % | "
+      f"{sum(r['typed_outline_recall'] for r in fixed_rows) / n:.3f} | {100 * within:.0f} % | "
       f"{statistics.median(walls):.2f} s | {max(peaks):.0f} MiB |")
 PY
 }
 
-header='| set | fragments | median vertices | analysis edge / ℓ | fracture bAcc | ARI | outline recall | typed outline recall | faces ±1 | time per fragment (median) | peak RSS (max) |'
-rule='|---|---|---|---|---|---|---|---|---|---|---|'
+header='| set | fragments | median vertices | analysis edge / ℓ | fracture bAcc | ARI | outline recall | typed outline recall | typed, within 2 ℓ₀ | faces ±1 | time per fragment (median) | peak RSS (max) |'
+rule='|---|---|---|---|---|---|---|---|---|---|---|---|'
+# 2 ℓ₀: twice the mean edge of the fragment meshed at its reference
+# resolution (ℓ scales as 1/√vertices), the median over the set; for the
+# brick, twice the scan's own.
+reference_tolerance() {
+  python3 - "$1/manifest.json" <<'PY'
+import json, statistics, sys
+f = json.load(open(sys.argv[1]))["fragments"]
+print(2 * statistics.median(x["mean_edge_length"] * (x["vertices"] / x["params"]["reference_vertices"]) ** 0.5 for x in f))
+PY
+}
 echo "$header"
 echo "$rule"
 for n in "${sizes[@]}"; do
   [ -f "$sets/synth$n/manifest.json" ] ||
     "$build/sherd" synth -o "$sets/synth$n" --levels abraded+noisy --count 2 --seed 11 --vertices "$n" >/dev/null
-  row "synthetic, $n" "$sets/synth$n"
+  row "synthetic, $n" "$sets/synth$n" "$(reference_tolerance "$sets/synth$n")"
 done
 if [ -f "$real" ]; then
   echo
@@ -75,7 +89,11 @@ if [ -f "$real" ]; then
       if [ "$level" = 0 ]; then cp "$real" "$dir/brick_part02.ply"
       else "$build/sherd_bench_subdivide" "$real" "$dir/brick_part02.ply" "$level" 0.05 >/dev/null; fi
     fi
-    row "brick_part02, subdivided $level×" "$dir"
+    row "brick_part02, subdivided $level×" "$dir" "${brick_tolerance:-0}"
+    # 2 ℓ₀ of the scan as it is, from the level-0 scores (0 above: the same).
+    [ "$level" != 0 ] || brick_tolerance=$(python3 -c \
+      'import json, sys; print(2 * json.load(open(sys.argv[1]))["fragments"][0]["scores"]["mean_edge_length"])' \
+      "$work/scores.json")
   done
 else
   echo "(real scan not found at $real: set SHERD_REAL_DATA to the folder holding brick_part02.labelled.ply)"

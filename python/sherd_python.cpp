@@ -527,7 +527,7 @@ PYBIND11_MODULE(_sherd, m) {
      "Writes BASE.segmented.ply, BASE.edges.obj and BASE.json as `sherd segment` does; returns the paths");
 
   m.def("evaluate", [](py::handle V, py::handle F, py::handle gt_facet, py::handle gt_fracture, py::handle segment,
-                       py::handle fracture, py::handle edge, double edge_tolerance) {
+                       py::handle fracture, py::handle edge, double edge_tolerance, double edge_tolerance_length) {
     const LoadedMesh loaded = mesh_from_arrays(V, F);
     const std::size_t n = loaded.mesh.vertex_count();
     py::object seg = py::reinterpret_borrow<py::object>(segment), frac = py::reinterpret_borrow<py::object>(fracture),
@@ -551,13 +551,15 @@ PYBIND11_MODULE(_sherd, m) {
       scores = evaluate(loaded.mesh, truth_facet, truth_fracture, predicted,
                         predicted_fracture ? Span(*predicted_fracture) : std::nullopt,
                         predicted_edge ? Span(*predicted_edge) : std::nullopt,
-                        {.edge_tolerance = edge_tolerance});
+                        {.edge_tolerance = edge_tolerance, .edge_tolerance_length = edge_tolerance_length});
     }
     return to_python(to_json(scores));
   }, py::arg("V"), py::arg("F"), py::arg("gt_facet"), py::arg("gt_fracture"), py::arg("segment"),
      py::arg("fracture") = py::none(), py::arg("edge") = py::none(), py::arg("edge_tolerance") = 2.0,
+     py::arg("edge_tolerance_length") = 0.0,
      "Scores a prediction (arrays, or a Result as `segment`) against ground truth, as `sherd eval`: a dict "
-     "of scores; without fracture or edge, the scores of what is given and 'notes' saying what was left out");
+     "of scores; without fracture or edge, the scores of what is given and 'notes' saying what was left out; "
+     "edge_tolerance in mean edge lengths, or edge_tolerance_length (> 0) in the mesh's units");
 
   m.def("synth", [](const std::string& object, std::size_t vertices, std::uint64_t seed, double abrasion,
                     double noise, bool irregular, int sites, std::size_t reference_vertices) {

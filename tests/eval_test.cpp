@@ -231,6 +231,23 @@ TEST(Eval, EdgeToleranceDecidesWhetherAShiftedEdgeMatches) {
   EXPECT_DOUBLE_EQ(tight.outline_recall, 0.5);
 }
 
+TEST(Eval, EdgeToleranceLengthIsInTheMeshsUnits) {
+  // The shifted edge above, one unit off: 0.5 units match only the shared
+  // column, 1.5 units reach the next one; the tolerance reported is in ℓ.
+  const Mesh m = grid(10, 8);
+  const Labels truth = label_grid(m, [](float x, float) { return std::pair{x < 5 ? 0 : 1, x >= 5}; });
+  const Labels shifted = label_grid(m, [](float x, float) { return std::pair{x < 6 ? 0 : 1, x >= 6}; });
+  const auto edge = edge_points(m, shifted.facet);
+  const auto score = [&](double length) {
+    return evaluate_labels(m, truth, shifted.facet, shifted.fracture, edge,
+                           {.edge_tolerance = 100, .edge_tolerance_length = length});
+  };
+  EXPECT_DOUBLE_EQ(score(0.5).edge_recall, 0.5);
+  EXPECT_DOUBLE_EQ(score(1.5).edge_recall, 1.0);
+  EXPECT_DOUBLE_EQ(score(1.5).edge_tolerance, 1.5 / score(1.5).mean_edge_length);
+  EXPECT_THROW(score(-1), InvalidParams);
+}
+
 TEST(Eval, TypedOutlineRecallNeedsTheSeamBetweenTypes) {
   // Truth: original x < 5, fracture x >= 5; true outline points are
   // columns 4 and 5. The prediction splits a fracture strip 3 <= x < 5 off

@@ -302,6 +302,20 @@ def test_evaluate_matches_sherd_eval(brick, tmp_path):
         sherd.evaluate(V, F, gt_facet[:-1], gt_fracture, r)
 
 
+def test_evaluate_tolerance_in_the_meshs_units(brick):
+    """edge_tolerance_length is a distance in the mesh's units: 2 ℓ of it
+    scores as edge_tolerance 2, a hundredth of ℓ matches fewer points."""
+    V, F, gt_facet, gt_fracture = brick
+    r = sherd.segment(V, F)
+    by_edges = sherd.evaluate(V, F, gt_facet, gt_fracture, r)
+    ell = by_edges["mean_edge_length"]
+    by_length = sherd.evaluate(V, F, gt_facet, gt_fracture, r, edge_tolerance_length=2 * ell)
+    assert by_length == pytest.approx(by_edges)
+    tight = sherd.evaluate(V, F, gt_facet, gt_fracture, r, edge_tolerance_length=0.01 * ell)
+    assert tight["edge_tolerance"] == pytest.approx(0.01)
+    assert tight["edge_recall"] < by_edges["edge_recall"]
+
+
 @pytest.mark.parametrize("missing, left_out", [
     ("edge", {"edge_points_found", "edge_precision", "edge_recall", "edge_f1", "outline_recall"}),
     ("fracture", {"fracture_balanced_accuracy", "fracture_iou", "fracture_faces_found", "typed_outline_recall"}),

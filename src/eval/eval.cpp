@@ -178,6 +178,9 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   if (!std::isfinite(params.edge_tolerance) || params.edge_tolerance < 0)
     throw InvalidParams(
         fmt::format("evaluate: edge tolerance {} is not a finite number ≥ 0", params.edge_tolerance));
+  if (!std::isfinite(params.edge_tolerance_length) || params.edge_tolerance_length < 0)
+    throw InvalidParams(fmt::format("evaluate: edge tolerance length {} is not a finite number ≥ 0",
+                                    params.edge_tolerance_length));
 
   const Csr neighbours = vertex_neighbours(mesh);
   EvalScores scores;
@@ -189,7 +192,6 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   const std::span<const std::uint8_t> fracture = fracture_flags.value_or(none);
   const std::span<const std::uint8_t> edge = edge_flags.value_or(none);
   scores.mean_edge_length = mean_edge_length(mesh, neighbours);
-  scores.edge_tolerance = params.edge_tolerance;
 
   std::vector<std::uint32_t> scored, true_edges, true_outline, found_edges, found_outline;
   std::size_t true_fracture = 0, found_fracture = 0, both_fracture = 0;
@@ -231,7 +233,11 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
   scores.fracture_faces_found =
       distinct_ids(segment, scored, [&](std::uint32_t v) { return segment[v] >= 0 && fracture[v] != 0; });
 
-  const double radius = params.edge_tolerance * scores.mean_edge_length;
+  const double radius = params.edge_tolerance_length > 0 ? params.edge_tolerance_length
+                                                         : params.edge_tolerance * scores.mean_edge_length;
+  scores.edge_tolerance = params.edge_tolerance_length == 0 ? params.edge_tolerance
+                          : scores.mean_edge_length > 0     ? radius / scores.mean_edge_length
+                                                            : 0.0;
   scores.edge_points_found = found_edges.size();
   scores.edge_points_true = true_edges.size();
   scores.outline_points_true = true_outline.size();

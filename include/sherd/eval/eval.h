@@ -32,6 +32,10 @@ struct EvalParams {
   /// mesh, within which a predicted edge point matches a true one (issue 3:
   /// "within 2 mean edge lengths"). Euclidean, inclusive.
   double edge_tolerance = 2.0;
+  /// When above 0: the same distance in the mesh's own units instead, so
+  /// that fragments meshed at different resolutions are scored within one
+  /// physical distance (2 ℓ of a 1M-vertex mesh is a seventh of 2 ℓ at 20k).
+  double edge_tolerance_length = 0.0;
 };
 
 /// The scores of one fragment. Every ratio is in [0, 1], 1 being perfect.
@@ -107,7 +111,7 @@ struct EvalScores {
   double typed_outline_recall = 1;
 
   double mean_edge_length = 0;  ///< ℓ of the ground-truth mesh
-  double edge_tolerance = 0;    ///< EvalParams::edge_tolerance used, in ℓ
+  double edge_tolerance = 0;    ///< the tolerance used, in ℓ
 };
 
 /// Scores the prediction (segment, fracture, edge) against the ground truth
