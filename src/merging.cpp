@@ -397,11 +397,11 @@ FaceLabels with_roots(const FaceLabels& labels, FaceForest& forest) {
 }
 
 /// Rule e, one pass: adjacent fracture faces, a narrow one with a narrow
-/// one or (`onto_wide`) a narrow one with a wide one, merge when their
-/// union lies on one plane about as closely as its parts: its RMS distance
-/// from its least-squares plane at most `plane_ratio` times the larger of
-/// the two narrow parts' (a narrow part's against a wide one: the wide
-/// one's, the plane it joins). The flattest union first, one merge per
+/// one or (`onto_wide`) with a wide one, merge when their union lies on one
+/// plane about as closely as its parts: its RMS distance from its
+/// least-squares plane at most `plane_ratio` times the larger of the two
+/// parts' own — for a narrow face and a wide one, the wide one's, the
+/// plane the narrow piece joins. The flattest union first, one merge per
 /// face and pass (a grown face has a new plane). Returns the merges.
 std::size_t join_plane_pieces(const FaceLabels& labels, const Csr& neighbours, std::span<const Seam> seams,
                               FaceForest& forest, const MergingParams& params, bool onto_wide) {
