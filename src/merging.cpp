@@ -377,8 +377,8 @@ std::size_t split_two_plane_faces(FaceLabels& labels, std::vector<std::uint8_t>&
 
 /// The forest of `labels`' faces, each its own set, with its normal sum,
 /// size and position moments.
-FaceForest forest_of(const FaceLabels& labels, std::span<const std::uint8_t> fracture, std::span<const Vec3> positions,
-                     std::span<const Vec3> vertex_normals) {
+FaceForest forest_of(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
+                     std::span<const Vec3> positions, std::span<const Vec3> vertex_normals) {
   std::vector<Vec3> sums(labels.count, Vec3::Zero());
   std::vector<float> sizes(labels.count, 0.0f);
   std::vector<Moments> moments(labels.count);
@@ -405,7 +405,8 @@ FaceLabels with_roots(const FaceLabels& labels, FaceForest& forest) {
 /// face and pass (a grown face has a new plane). Returns the merges.
 std::size_t join_plane_pieces(const FaceLabels& labels, const Csr& neighbours, std::span<const Seam> seams,
                               FaceForest& forest, const MergingParams& params, bool onto_wide) {
-  const std::vector<std::uint8_t> wide = wide_faces(with_roots(labels, forest), neighbours, params.strip_rings);
+  const std::vector<std::uint8_t> wide =
+      wide_faces(with_roots(labels, forest), neighbours, params.strip_rings);
   std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
   for (const Seam& s : seams) {
     if (!forest.fracture(s.a) || !forest.fracture(s.b) || (wide[s.a] && wide[s.b])) continue;
@@ -437,7 +438,8 @@ std::size_t join_plane_pieces(const FaceLabels& labels, const Csr& neighbours, s
 /// `labels` compacted to the roots of `forest`, the types following.
 void settle(FaceLabels& labels, std::vector<std::uint8_t>& fracture, FaceForest& forest) {
   std::vector<std::uint8_t> root_type(labels.count);
-  for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f) root_type[f] = forest.fracture(forest.find(f));
+  for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f)
+    root_type[f] = forest.fracture(forest.find(f));
   labels = with_roots(labels, forest);
   std::vector<std::int32_t> before = labels.face_of_vertex;
   compact_labels(labels);  // keeps the first-vertex order
@@ -449,11 +451,12 @@ void settle(FaceLabels& labels, std::vector<std::uint8_t>& fracture, FaceForest&
 }  // namespace
 
 MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> fracture,
-                        std::span<const Vec3> positions, std::span<const Vec3> vertex_normals, const Csr& neighbours,
-                        std::span<const std::uint8_t> rough, const MergingParams& params) {
+                        std::span<const Vec3> positions, std::span<const Vec3> vertex_normals,
+                        const Csr& neighbours, std::span<const std::uint8_t> rough,
+                        const MergingParams& params) {
   FaceForest forest = forest_of(labels, fracture, positions, vertex_normals);
-  const double total_vertices = static_cast<double>(
-      std::count_if(labels.face_of_vertex.begin(), labels.face_of_vertex.end(), [](std::int32_t f) { return f >= 0; }));
+  const double total_vertices = static_cast<double>(std::count_if(
+      labels.face_of_vertex.begin(), labels.face_of_vertex.end(), [](std::int32_t f) { return f >= 0; }));
   MergeResult result;
   const auto gamma = static_cast<float>(params.gamma);
 
@@ -541,9 +544,9 @@ MergeResult merge_faces(const FaceLabels& labels, std::span<const std::uint8_t> 
   if (params.plane_ratio > 0) {
     FaceForest split = forest_of(result.labels, result.fracture, positions, vertex_normals);
     std::vector<std::uint32_t> split_seam = seam_vertices(result.labels, neighbours);
-    while (const std::size_t m = join_plane_pieces(result.labels, neighbours,
-                                                   current_seams(result.labels, neighbours, rough, split, split_seam), split,
-                                                   params, true))
+    while (const std::size_t m = join_plane_pieces(
+               result.labels, neighbours, current_seams(result.labels, neighbours, rough, split, split_seam),
+               split, params, true))
       result.plane_merges += m;
     settle(result.labels, result.fracture, split);
   }

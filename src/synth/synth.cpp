@@ -887,9 +887,11 @@ SynthFragment make_fragment(const SynthParams& params) {
   // min_facet_vertices at the reference resolution (and never fewer
   // vertices than that here), so a finer mesh of the same fragment does not
   // gain facets that hold a vertex or two at the reference resolution.
-  const double finer = static_cast<double>(out.mesh.vertex_count()) / static_cast<double>(params.reference_vertices);
-  const auto min_facet = std::max(params.min_facet_vertices,
-                                  static_cast<std::size_t>(std::ceil(static_cast<double>(params.min_facet_vertices) * finer)));
+  const double finer =
+      static_cast<double>(out.mesh.vertex_count()) / static_cast<double>(params.reference_vertices);
+  const auto min_facet =
+      std::max(params.min_facet_vertices,
+               static_cast<std::size_t>(std::ceil(static_cast<double>(params.min_facet_vertices) * finer)));
   label_facets(fragment, names, pass.abrasion, min_facet, out);
 
   if (params.noise_amplitude > 0) {
