@@ -435,17 +435,14 @@ std::size_t join_plane_pieces(const FaceLabels& labels, const Csr& neighbours, s
   return m;
 }
 
-/// `labels` compacted to the roots of `forest`, the types following.
+/// `labels` compacted to the roots of `forest` (in first-vertex order),
+/// `fracture` the roots' types.
 void settle(FaceLabels& labels, std::vector<std::uint8_t>& fracture, FaceForest& forest) {
-  std::vector<std::uint8_t> root_type(labels.count);
+  fracture.resize(labels.count);
   for (std::uint32_t f = 0; f < static_cast<std::uint32_t>(labels.count); ++f)
-    root_type[f] = forest.fracture(forest.find(f));
+    fracture[f] = forest.fracture(forest.find(f));
   labels = with_roots(labels, forest);
-  std::vector<std::int32_t> before = labels.face_of_vertex;
-  compact_labels(labels);  // keeps the first-vertex order
-  fracture.assign(labels.count, 0);
-  for (std::size_t v = 0; v < before.size(); ++v)
-    if (before[v] >= 0) fracture[labels.face_of_vertex[v]] = root_type[before[v]];
+  compact_labels(labels, fracture);
 }
 
 }  // namespace

@@ -235,7 +235,7 @@ EvalScores evaluate(const Mesh& mesh, std::span<const std::int32_t> gt_facet,
 
   const double radius = params.edge_tolerance_length > 0 ? params.edge_tolerance_length
                                                          : params.edge_tolerance * scores.mean_edge_length;
-  scores.edge_tolerance = params.edge_tolerance_length == 0 ? params.edge_tolerance
+  scores.edge_tolerance = params.edge_tolerance_length <= 0 ? params.edge_tolerance
                           : scores.mean_edge_length > 0     ? radius / scores.mean_edge_length
                                                             : 0.0;
   scores.edge_points_found = found_edges.size();
