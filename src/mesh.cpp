@@ -3,10 +3,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
+#include <memory>
+#include <utility>
 
 namespace sherd {
 
@@ -132,16 +134,41 @@ Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vec
 }
 
 Csr vertex_triangles(const Mesh& mesh) {
-  const std::size_t n = mesh.vertex_count();
+  const std::size_t n = mesh.vertex_count(), m = mesh.triangle_count();
+  // A counting sort in `parts` consecutive runs of triangles, each counted
+  // and then scattered on a thread of its own: run p's triangles go after
+  // those of the runs before it in every row, so each row lists its
+  // triangles ascending, as one pass over them all would (that pass, on
+  // one thread, was 0.13 s of a 3.94M-vertex run). One count per vertex and run.
+  const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t parts = std::clamp<std::size_t>(m / (1 << 18), 1, std::min<std::size_t>(threads, 4));
+  const auto run_start = [&](std::size_t p) { return m * p / parts; };
+  std::vector<std::vector<std::uint32_t>> cursor(parts);
+  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
+    cursor[p].assign(n, 0);
+    for (std::size_t t = run_start(p); t < run_start(p + 1); ++t)
+      for (std::uint32_t c : mesh.triangles[t]) ++cursor[p][c];
+  });
   Csr csr;
-  csr.offsets.assign(n + 1, 0);
-  for (const Triangle& t : mesh.triangles)
-    for (std::uint32_t c : t) ++csr.offsets[c + 1];
-  for (std::size_t i = 0; i < n; ++i) csr.offsets[i + 1] += csr.offsets[i];
+  csr.offsets.resize(n + 1);
+  csr.offsets[0] = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    std::uint32_t row = 0;
+    for (std::size_t p = 0; p < parts; ++p) row += cursor[p][v];
+    csr.offsets[v + 1] = csr.offsets[v] + row;
+  }
+  // Counts to where each run's first triangle goes in the row.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      std::uint32_t at = csr.offsets[v];
+      for (std::size_t p = 0; p < parts; ++p) at += std::exchange(cursor[p][v], at);
+    }
+  });
   csr.items.resize(csr.offsets[n]);
-  std::vector<std::uint32_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
-  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
-    for (std::uint32_t c : mesh.triangles[t]) csr.items[cursor[c]++] = t;
+  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
+    for (std::size_t t = run_start(p); t < run_start(p + 1); ++t)
+      for (std::uint32_t c : mesh.triangles[t]) csr.items[cursor[p][c]++] = static_cast<std::uint32_t>(t);
+  });
   return csr;
 }
 

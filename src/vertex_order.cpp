@@ -150,4 +150,25 @@ Mesh reorder(const Mesh& mesh, const VertexOrder& order) {
   return out;
 }
 
+template <class T>
+std::vector<T> to_input_order(const std::vector<T>& internal, const std::vector<std::uint32_t>& input) {
+  std::vector<T> out(internal.size());
+  // A scatter through the input's order: in a shuffled file every write is
+  // a cache miss, so each is asked for ahead (one thread alone: 0.15 s of a
+  // 3.94M-vertex run, for the five arrays and the triangles' faces).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, internal.size(), 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      if (i + ahead < range.end()) __builtin_prefetch(&out[input[i + ahead]], 1);
+      out[input[i]] = internal[i];
+    }
+  });
+  return out;
+}
+
+template std::vector<std::int32_t> to_input_order(const std::vector<std::int32_t>&,
+                                                  const std::vector<std::uint32_t>&);
+template std::vector<std::uint8_t> to_input_order(const std::vector<std::uint8_t>&,
+                                                  const std::vector<std::uint32_t>&);
+template std::vector<float> to_input_order(const std::vector<float>&, const std::vector<std::uint32_t>&);
+
 }  // namespace sherd

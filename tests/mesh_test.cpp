@@ -3,8 +3,11 @@
 #include "sherd/mesh.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <map>
+#include <random>
 
 namespace sherd {
 namespace {
@@ -32,6 +35,33 @@ TEST(Mesh, VertexTrianglesListIncidence) {
   EXPECT_EQ(t.degree(0), 2u);
   EXPECT_EQ(t.degree(1), 1u);
   EXPECT_EQ(t.degree(3), 1u);
+}
+
+TEST(Mesh, VertexTrianglesOfALargeMeshAreInTriangleOrderOnAnyNumberOfThreads) {
+  // 720 × 400 cells (576,000 triangles: counted in runs on several
+  // threads), the triangles shuffled so that no row comes out ordered by
+  // chance; each row must list its triangles ascending, as one pass does.
+  constexpr std::uint32_t nx = 720, ny = 400;
+  Mesh m;
+  for (std::uint32_t j = 0; j <= ny; ++j)
+    for (std::uint32_t i = 0; i <= nx; ++i) m.positions.emplace_back(float(i), float(j), 0.0f);
+  const auto at = [&](std::uint32_t i, std::uint32_t j) { return j * (nx + 1) + i; };
+  for (std::uint32_t j = 0; j < ny; ++j)
+    for (std::uint32_t i = 0; i < nx; ++i) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  std::shuffle(m.triangles.begin(), m.triangles.end(), std::mt19937(7));
+  std::vector<std::vector<std::uint32_t>> expected(m.vertex_count());
+  for (std::uint32_t t = 0; t < m.triangle_count(); ++t)
+    for (std::uint32_t c : m.triangles[t]) expected[c].push_back(t);
+  for (const int threads : {1, 4}) {
+    const Csr rows = tbb::task_arena(threads).execute([&] { return vertex_triangles(m); });
+    ASSERT_EQ(rows.rows(), m.vertex_count());
+    for (std::uint32_t v = 0; v < m.vertex_count(); ++v)
+      ASSERT_EQ(std::vector<std::uint32_t>(rows[v].begin(), rows[v].end()), expected[v])
+          << "vertex " << v << ", " << threads << " threads";
+  }
 }
 
 TEST(Mesh, MeanEdgeLengthCountsEachEdgeOnce) {

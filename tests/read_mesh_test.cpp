@@ -481,6 +481,44 @@ TEST_F(ReadMesh, FarFromTheOriginDoublePositionsAreKeptAndWrittenBackExactly) {
   EXPECT_EQ(read_mesh(write("far.obj", obj)).input_positions, exact);
 }
 
+TEST_F(ReadMesh, LargePlyWithPropertiesComesBackAsWritten) {
+  // More vertices and triangles than one block of the writer (2^18 of
+  // each, encoded in parallel): every record must land in its place.
+  constexpr std::uint32_t nx = 640, ny = 450;
+  Mesh grid;
+  for (std::uint32_t j = 0; j <= ny; ++j)
+    for (std::uint32_t i = 0; i <= nx; ++i)
+      grid.positions.emplace_back(float(i), float(j), 0.001f * float(i * j % 97));
+  const auto at = [&](std::uint32_t i, std::uint32_t j) { return j * (nx + 1) + i; };
+  for (std::uint32_t j = 0; j < ny; ++j)
+    for (std::uint32_t i = 0; i < nx; ++i) {
+      grid.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      grid.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  const std::size_t n = grid.vertex_count();
+  std::vector<std::int32_t> id(n);
+  std::vector<std::uint8_t> odd(n);
+  std::vector<float> half(n);
+  for (std::size_t v = 0; v < n; ++v)
+    id[v] = static_cast<std::int32_t>(v) - 5, odd[v] = v % 2, half[v] = 0.5f * static_cast<float>(v);
+  const std::vector<PlyVertexProperty> properties = {{"id", std::span<const std::int32_t>(id)},
+                                                     {"odd", std::span<const std::uint8_t>(odd)},
+                                                     {"half", std::span<const float>(half)}};
+  write_ply(dir_ / "large.ply", grid, properties);
+  const LoadedMesh loaded = read_mesh(dir_ / "large.ply");
+  ASSERT_EQ(loaded.mesh.vertex_count(), n);
+  ASSERT_EQ(loaded.mesh.triangles, grid.triangles);
+  for (std::size_t v = 0; v < n; ++v)
+    ASSERT_EQ(absolute(loaded.mesh, v), grid.positions[v].cast<double>()) << v;
+  const auto& p = loaded.vertex_properties;
+  ASSERT_EQ(p.size(), 3u);
+  for (std::size_t v = 0; v < n; ++v) {
+    ASSERT_EQ(p.at("id")[v], id[v]) << v;
+    ASSERT_EQ(p.at("odd")[v], odd[v]) << v;
+    ASSERT_EQ(p.at("half")[v], half[v]) << v;
+  }
+}
+
 TEST_F(ReadMesh, FarFromTheOriginFloatPositionsComeBackExactly) {
   // Float input is re-centred too, and origin + position is the file's float
   // exactly, so no copy is kept and the output writes it unchanged.

@@ -2,6 +2,7 @@
 #include "sherd/vertex_order.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <numeric>
@@ -31,6 +32,20 @@ TEST(VertexOrder, CubeCornersInZOrder) {
   for (std::uint32_t i = 0; i < 8; ++i) {
     const Vec3& p = corners[order.input_vertex[i]];
     EXPECT_EQ(p, Vec3(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1))) << i;
+  }
+}
+
+TEST(VertexOrder, ToInputOrderUndoesThePermutationOnAnyNumberOfThreads) {
+  // 300,000 values through a shuffled order: out[input[i]] = internal[i].
+  std::vector<std::uint32_t> input(300000);
+  std::iota(input.begin(), input.end(), 0u);
+  std::shuffle(input.begin(), input.end(), std::mt19937(3));
+  std::vector<std::int32_t> internal(input.size());
+  for (std::size_t i = 0; i < internal.size(); ++i) internal[i] = static_cast<std::int32_t>(3 * i + 1);
+  for (const int threads : {1, 4}) {
+    const auto out = tbb::task_arena(threads).execute([&] { return to_input_order(internal, input); });
+    ASSERT_EQ(out.size(), internal.size());
+    for (std::size_t i = 0; i < input.size(); ++i) ASSERT_EQ(out[input[i]], internal[i]) << i;
   }
 }
 

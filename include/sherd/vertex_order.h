@@ -34,12 +34,11 @@ struct VertexOrder {
 /// `mesh` renumbered into `order`.
 [[nodiscard]] Mesh reorder(const Mesh& mesh, const VertexOrder& order);
 
-/// out[input[i]] = in[i]: an internal per-element array back in input order.
+/// out[input[i]] = in[i]: an internal per-element array back in input order
+/// (in parallel; `input` is a permutation, so no two writes meet). Defined
+/// for std::int32_t, std::uint8_t and float.
 template <class T>
-[[nodiscard]] std::vector<T> to_input_order(const std::vector<T>& internal, const std::vector<std::uint32_t>& input) {
-  std::vector<T> out(internal.size());
-  for (std::size_t i = 0; i < internal.size(); ++i) out[input[i]] = internal[i];
-  return out;
-}
+[[nodiscard]] std::vector<T> to_input_order(const std::vector<T>& internal,
+                                            const std::vector<std::uint32_t>& input);
 
 }  // namespace sherd

@@ -3,6 +3,8 @@
 #include "sherd/errors.h"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <atomic>
 #include <bit>
@@ -86,46 +88,55 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh,
                           mesh.triangle_count());
     out << header;
 
-    // Interleave into one buffer per block of vertices: one write call per
-    // block instead of one per value.
-    // A block is filled a column at a time (positions, then each property
-    // at its offset in the record), so the property's type is looked up
-    // once per block rather than once per value.
-    constexpr std::size_t block = 1 << 14;
-    std::vector<char> buffer(block * stride);
+    // Interleaved into one buffer per block of vertices, one write call per
+    // block; a block is encoded in parallel, a column at a time (positions,
+    // then each property at its offset in the record), so the property's
+    // type is looked up once per piece rather than once per value.
+    constexpr std::size_t block = 1 << 18, piece = 1 << 13;
+    constexpr std::size_t face_bytes = 1 + 3 * sizeof(std::int32_t);
+    std::vector<char> buffer(std::min(block, std::max(n, mesh.triangle_count())) *
+                             std::max(stride, face_bytes));
+    const auto encode_in_pieces = [&](std::size_t first, std::size_t count, auto&& encode) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, first + count, piece),
+                        [&](const auto& range) { encode(range.begin(), range.end()); });
+    };
     for (std::size_t first = 0; first < n; first += block) {
       const std::size_t count = std::min(block, n - first);
-      char* record = buffer.data();
-      for (std::size_t i = first; i < first + count; ++i, record += stride) {
-        if (as_double) {
-          std::memcpy(record, double_positions[i].data(), position_bytes);
-        } else {
-          const Vec3 p = absolute(mesh, i);
-          std::memcpy(record, p.data(), position_bytes);
+      encode_in_pieces(first, count, [&](std::size_t begin, std::size_t end) {
+        char* record = buffer.data() + (begin - first) * stride;
+        for (std::size_t i = begin; i < end; ++i, record += stride) {
+          if (as_double) {
+            std::memcpy(record, double_positions[i].data(), position_bytes);
+          } else {
+            const Vec3 p = absolute(mesh, i);
+            std::memcpy(record, p.data(), position_bytes);
+          }
         }
-      }
-      std::size_t offset = position_bytes;
-      for (const auto& property : properties) {
-        std::visit([&](auto values) {
-          char* cursor = buffer.data() + offset;
-          for (std::size_t i = first; i < first + count; ++i, cursor += stride)
-            std::memcpy(cursor, &values[i], sizeof values[i]);
-          offset += sizeof values[0];
-        }, property.values);
-      }
+        std::size_t offset = position_bytes;
+        for (const auto& property : properties) {
+          std::visit(
+              [&](auto values) {
+                char* cursor = buffer.data() + (begin - first) * stride + offset;
+                for (std::size_t i = begin; i < end; ++i, cursor += stride)
+                  std::memcpy(cursor, &values[i], sizeof values[i]);
+                offset += sizeof values[0];
+              },
+              property.values);
+        }
+      });
       out.write(buffer.data(), static_cast<std::streamsize>(count * stride));
     }
-    constexpr std::size_t face_bytes = 1 + 3 * sizeof(std::int32_t);
-    buffer.resize(block * face_bytes);
     for (std::size_t first = 0; first < mesh.triangle_count(); first += block) {
       const std::size_t count = std::min(block, mesh.triangle_count() - first);
-      char* cursor = buffer.data();
-      for (std::size_t t = first; t < first + count; ++t) {
-        *cursor++ = 3;
-        std::memcpy(cursor, mesh.triangles[t].data(), 3 * sizeof(std::uint32_t));
-        cursor += 3 * sizeof(std::uint32_t);
-      }
-      out.write(buffer.data(), cursor - buffer.data());
+      encode_in_pieces(first, count, [&](std::size_t begin, std::size_t end) {
+        char* cursor = buffer.data() + (begin - first) * face_bytes;
+        for (std::size_t t = begin; t < end; ++t) {
+          *cursor++ = 3;
+          std::memcpy(cursor, mesh.triangles[t].data(), 3 * sizeof(std::uint32_t));
+          cursor += 3 * sizeof(std::uint32_t);
+        }
+      });
+      out.write(buffer.data(), static_cast<std::streamsize>(count * face_bytes));
     }
   });
 }
