@@ -11,6 +11,65 @@
 #include <utility>
 
 namespace sherd {
+namespace {
+
+/// Items 0..count−1 sorted into `rows` rows, ascending in each: item i goes
+/// into every row r that rows_of(i, into) passes to into(r) (rows past the
+/// last are left out). A counting sort in consecutive runs of items, each
+/// run counted and then scattered on a thread of its own, run p's items
+/// after those of the runs before it in every row: the rows come out as one
+/// pass over all items gives them (that pass, on one thread, took 0.13 s
+/// for the vertex-triangle rows and 0.2 s for the triangle order of a
+/// 3.94M-vertex scan). One count per row and run. Rows are asked for a few
+/// items ahead, so that their cache misses overlap.
+template <class RowsOf>
+Csr sort_into_rows(std::size_t count, std::size_t rows, RowsOf&& rows_of) {
+  constexpr std::size_t ahead = 16;
+  const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t parts = std::clamp<std::size_t>(count / (1 << 18), 1, std::min<std::size_t>(threads, 4));
+  const auto run_start = [&](std::size_t p) { return count * p / parts; };
+  // For each run: items counted per row, then where its next item goes.
+  std::vector<std::vector<std::uint32_t>> cursor(parts);
+  const auto for_each_in_run = [&](std::size_t p, auto&& visit) {
+    std::vector<std::uint32_t>& at = cursor[p];
+    const std::size_t end = run_start(p + 1);
+    for (std::size_t i = run_start(p); i < end; ++i) {
+      if (i + ahead < end)
+        rows_of(i + ahead, [&](std::size_t r) {
+          if (r < rows) __builtin_prefetch(&at[r], 1);
+        });
+      rows_of(i, [&](std::size_t r) {
+        if (r < rows) visit(at[r], i);
+      });
+    }
+  };
+  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
+    cursor[p].assign(rows, 0);
+    for_each_in_run(p, [](std::uint32_t& counted, std::size_t) { ++counted; });
+  });
+  Csr csr;
+  csr.offsets.resize(rows + 1);
+  csr.offsets[0] = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::uint32_t size = 0;
+    for (std::size_t p = 0; p < parts; ++p) size += cursor[p][r];
+    csr.offsets[r + 1] = csr.offsets[r] + size;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 16384), [&](const auto& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) {
+      std::uint32_t at = csr.offsets[r];
+      for (std::size_t p = 0; p < parts; ++p) at += std::exchange(cursor[p][r], at);
+    }
+  });
+  csr.items.resize(csr.offsets[rows]);
+  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
+    for_each_in_run(
+        p, [&](std::uint32_t& next, std::size_t i) { csr.items[next++] = static_cast<std::uint32_t>(i); });
+  });
+  return csr;
+}
+
+}  // namespace
 
 Csr vertex_neighbours(const Mesh& mesh, std::vector<std::uint8_t>* boundary_edge) {
   return vertex_neighbours(mesh, vertex_triangles(mesh), boundary_edge);
@@ -134,43 +193,20 @@ Csr vertex_neighbours(const Mesh& mesh, const Csr& triangles_of_vertex, std::vec
 }
 
 Csr vertex_triangles(const Mesh& mesh) {
-  const std::size_t n = mesh.vertex_count(), m = mesh.triangle_count();
-  // A counting sort in `parts` consecutive runs of triangles, each counted
-  // and then scattered on a thread of its own: run p's triangles go after
-  // those of the runs before it in every row, so each row lists its
-  // triangles ascending, as one pass over them all would (that pass, on
-  // one thread, was 0.13 s of a 3.94M-vertex run). One count per vertex and run.
-  const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
-  const std::size_t parts = std::clamp<std::size_t>(m / (1 << 18), 1, std::min<std::size_t>(threads, 4));
-  const auto run_start = [&](std::size_t p) { return m * p / parts; };
-  std::vector<std::vector<std::uint32_t>> cursor(parts);
-  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
-    cursor[p].assign(n, 0);
-    for (std::size_t t = run_start(p); t < run_start(p + 1); ++t)
-      for (std::uint32_t c : mesh.triangles[t]) ++cursor[p][c];
+  return sort_into_rows(mesh.triangle_count(), mesh.vertex_count(), [&](std::size_t t, auto&& into) {
+    for (std::uint32_t c : mesh.triangles[t]) into(c);
   });
-  Csr csr;
-  csr.offsets.resize(n + 1);
-  csr.offsets[0] = 0;
-  for (std::size_t v = 0; v < n; ++v) {
-    std::uint32_t row = 0;
-    for (std::size_t p = 0; p < parts; ++p) row += cursor[p][v];
-    csr.offsets[v + 1] = csr.offsets[v] + row;
-  }
-  // Counts to where each run's first triangle goes in the row.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      std::uint32_t at = csr.offsets[v];
-      for (std::size_t p = 0; p < parts; ++p) at += std::exchange(cursor[p][v], at);
-    }
-  });
-  csr.items.resize(csr.offsets[n]);
-  tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
-    for (std::size_t t = run_start(p); t < run_start(p + 1); ++t)
-      for (std::uint32_t c : mesh.triangles[t]) csr.items[cursor[p][c]++] = static_cast<std::uint32_t>(t);
-  });
-  return csr;
 }
+
+template <class Id>
+Csr group_into_rows(std::span<const Id> row_of, std::size_t rows) {
+  // −1 wraps round, past every row, and is left out.
+  return sort_into_rows(row_of.size(), rows,
+                        [&](std::size_t i, auto&& into) { into(static_cast<std::size_t>(row_of[i])); });
+}
+
+template Csr group_into_rows(std::span<const std::int32_t>, std::size_t);
+template Csr group_into_rows(std::span<const std::uint32_t>, std::size_t);
 
 double mean_edge_length(const Mesh& mesh, const Csr& neighbours) {
   struct Sum {

@@ -102,9 +102,9 @@ VertexOrder spatial_order(const Mesh& mesh) {
     }
   });
   keys = {};
-  // Triangles by their smallest internal corner (a counting sort, stable in
-  // input order).
-  std::vector<std::uint32_t> start(n + 1, 0), smallest(mesh.triangle_count());
+  // Triangles by their smallest internal corner, in input order among those
+  // with the same one.
+  std::vector<std::uint32_t> smallest(mesh.triangle_count());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangle_count(), 16384), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
       if (t + ahead < range.end())
@@ -113,10 +113,7 @@ VertexOrder spatial_order(const Mesh& mesh) {
       smallest[t] = std::min({internal[tri[0]], internal[tri[1]], internal[tri[2]]});
     }
   });
-  for (const std::uint32_t s : smallest) ++start[s + 1];
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  order.input_triangle.resize(mesh.triangle_count());
-  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) order.input_triangle[start[smallest[t]]++] = t;
+  order.input_triangle = group_into_rows(std::span<const std::uint32_t>(smallest), n).items;
   return order;
 }
 

@@ -48,23 +48,12 @@ struct Csr {
   }
 };
 
-/// Items 0..n−1 grouped into `rows` rows by `row_of` (a counting sort):
-/// row r lists, ascending, the items i with row_of[i] == r; an item whose
-/// row_of is outside 0..rows−1 (−1, or a "none" value) is left out.
+/// Items 0..n−1 grouped into `rows` rows by `row_of` (a counting sort, in
+/// parallel): row r lists, ascending, the items i with row_of[i] == r; an
+/// item whose row_of is outside 0..rows−1 (−1, or a "none" value) is left
+/// out. Defined for std::int32_t and std::uint32_t.
 template <class Id>
-[[nodiscard]] Csr group_into_rows(std::span<const Id> row_of, std::size_t rows) {
-  const auto row = [&](Id id) { return static_cast<std::size_t>(id); };  // −1 wraps round, past every row
-  Csr csr;
-  csr.offsets.assign(rows + 1, 0);
-  for (Id id : row_of)
-    if (row(id) < rows) ++csr.offsets[row(id) + 1];
-  for (std::size_t r = 0; r < rows; ++r) csr.offsets[r + 1] += csr.offsets[r];
-  csr.items.resize(csr.offsets.back());
-  std::vector<std::uint32_t> cursor(csr.offsets.begin(), csr.offsets.end() - 1);
-  for (std::size_t i = 0; i < row_of.size(); ++i)
-    if (row(row_of[i]) < rows) csr.items[cursor[row(row_of[i])]++] = static_cast<std::uint32_t>(i);
-  return csr;
-}
+[[nodiscard]] Csr group_into_rows(std::span<const Id> row_of, std::size_t rows);
 
 /// The 1-ring N(v) of every vertex: its distinct edge neighbours, sorted.
 /// With `boundary_edge`, also flags every open-boundary edge (used by one
