@@ -720,6 +720,32 @@ TEST_F(ReadMesh, OutOfRangeIndex) {
   expect_error<InvalidInput>(write("negative.ply", negative), "face 1 has invalid vertex index -2");
 }
 
+TEST_F(ReadMesh, BinaryPlyTrianglesAndAQuadAndANegativeIndex) {
+  // The common binary layout (`list uchar int`): triangles, a quad among
+  // them fan-triangulated in place, and the first face with a negative
+  // index named.
+  const auto square = [](const std::vector<std::vector<std::int32_t>>& faces) {
+    std::string bytes = fmt::format(
+        "ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+        "property float z\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n",
+        faces.size());
+    for (const Vec3& p : std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}})
+      for (int axis = 0; axis < 3; ++axis) put(bytes, p[axis]);
+    for (const auto& face : faces) {
+      put(bytes, static_cast<std::uint8_t>(face.size()));
+      for (std::int32_t v : face) put(bytes, v);
+    }
+    return bytes;
+  };
+  EXPECT_EQ(read_mesh(write("triangles.ply", square({{0, 1, 2}, {0, 2, 3}, {1, 4, 2}}))).mesh.triangles,
+            (std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}, {1, 4, 2}}));
+  const LoadedMesh mixed = read_mesh(write("mixed.ply", square({{1, 4, 2}, {0, 1, 2, 3}})));
+  EXPECT_EQ(mixed.mesh.triangles, (std::vector<Triangle>{{1, 4, 2}, {0, 1, 2}, {0, 2, 3}}));
+  EXPECT_EQ(mixed.cleaning.file_faces, 2u);
+  expect_error<InvalidInput>(write("negative.ply", square({{0, 1, 2}, {0, -2, 3}, {1, -4, 2}})),
+                             "face 1 has invalid vertex index -2");
+}
+
 TEST_F(ReadMesh, NonFiniteCoordinate) {
   expect_error<InvalidInput>(write("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"),
                              "vertex 1 has a non-finite coordinate");
