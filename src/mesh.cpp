@@ -28,15 +28,24 @@ Csr sort_into_rows(std::size_t count, std::size_t rows, RowsOf&& rows_of) {
   const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
   const std::size_t parts = std::clamp<std::size_t>(count / (1 << 18), 1, std::min<std::size_t>(threads, 4));
   const auto run_start = [&](std::size_t p) { return count * p / parts; };
-  // For each run: items counted per row, then where its next item goes.
-  std::vector<std::vector<std::uint32_t>> cursor(parts);
+  // For each run: items counted per row, then where its next item goes;
+  // run 0 uses the offsets' own array, which at the end holds where each
+  // row's run 1 starts (or the next row starts), the last run's where the
+  // next row starts: the offsets, one place on. So the sort needs one
+  // array per row fewer than runs besides the offsets.
+  Csr csr;
+  csr.offsets.assign(rows + 1, 0);
+  // Allocated here, not on the threads: a worker's block stayed in its
+  // malloc arena after the sort (peak +16 MiB at 3.94M vertices).
+  std::vector<std::vector<std::uint32_t>> counts(parts - 1, std::vector<std::uint32_t>(rows, 0));
+  const auto cursor_of = [&](std::size_t p) { return p == 0 ? csr.offsets.data() : counts[p - 1].data(); };
   const auto for_each_in_run = [&](std::size_t p, auto&& visit) {
-    std::vector<std::uint32_t>& at = cursor[p];
+    std::uint32_t* const at = cursor_of(p);
     const std::size_t end = run_start(p + 1);
     for (std::size_t i = run_start(p); i < end; ++i) {
       if (i + ahead < end)
         rows_of(i + ahead, [&](std::size_t r) {
-          if (r < rows) __builtin_prefetch(&at[r], 1);
+          if (r < rows) __builtin_prefetch(at + r, 1);
         });
       rows_of(i, [&](std::size_t r) {
         if (r < rows) visit(at[r], i);
@@ -44,28 +53,28 @@ Csr sort_into_rows(std::size_t count, std::size_t rows, RowsOf&& rows_of) {
     }
   };
   tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
-    cursor[p].assign(rows, 0);
     for_each_in_run(p, [](std::uint32_t& counted, std::size_t) { ++counted; });
   });
-  Csr csr;
-  csr.offsets.resize(rows + 1);
-  csr.offsets[0] = 0;
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::uint32_t size = 0;
-    for (std::size_t p = 0; p < parts; ++p) size += cursor[p][r];
-    csr.offsets[r + 1] = csr.offsets[r] + size;
-  }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 16384), [&](const auto& range) {
-    for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      std::uint32_t at = csr.offsets[r];
-      for (std::size_t p = 0; p < parts; ++p) at += std::exchange(cursor[p][r], at);
-    }
-  });
-  csr.items.resize(csr.offsets[rows]);
+  // Counts to where each run's first item goes in the row.
+  std::uint32_t total = 0;
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t p = 0; p < parts; ++p) total += std::exchange(cursor_of(p)[r], total);
+  csr.items.resize(total);
   tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t p) {
     for_each_in_run(
         p, [&](std::uint32_t& next, std::size_t i) { csr.items[next++] = static_cast<std::uint32_t>(i); });
   });
+  // The last run's cursors are the ends of the rows.
+  if (parts == 1) {
+    std::copy_backward(csr.offsets.begin(), csr.offsets.end() - 1, csr.offsets.end());
+  } else {
+    const std::vector<std::uint32_t>& ends = counts.back();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 16384), [&](const auto& range) {
+      std::copy(ends.begin() + range.begin(), ends.begin() + range.end(),
+                csr.offsets.begin() + range.begin() + 1);
+    });
+  }
+  csr.offsets[0] = 0;
   return csr;
 }
 
