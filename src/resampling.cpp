@@ -217,16 +217,30 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // the mesh without a seed becomes one region.
   out.cluster.assign(n, no_cluster);
   queue.clear();
+  queue.reserve(n);  // every vertex a triangle uses joins it once
   const auto add_seed = [&](std::uint32_t v) {
     out.cluster[v] = static_cast<std::uint32_t>(out.representative.size());
     out.representative.push_back(v);
     queue.push_back(v);
   };
   std::size_t head = 0;
+  // The queue's order jumps about the mesh, every vertex's row and its
+  // neighbours' regions a cache miss: those of the vertices a few places
+  // ahead in the queue (already in it) are asked for early.
+  // Three steps: the row's offset, then (once that has come) its items,
+  // then their regions.
+  constexpr std::size_t offset_ahead = 24, row_ahead = 16, regions_ahead = 8;
   const auto grow = [&] {
-    for (; head < queue.size(); ++head)
+    for (; head < queue.size(); ++head) {
+      if (head + offset_ahead < queue.size())
+        __builtin_prefetch(&neighbours.offsets[queue[head + offset_ahead]]);
+      if (head + row_ahead < queue.size())
+        __builtin_prefetch(neighbours.items.data() + neighbours.offsets[queue[head + row_ahead]]);
+      if (head + regions_ahead < queue.size())
+        for (std::uint32_t u : neighbours[queue[head + regions_ahead]]) __builtin_prefetch(&out.cluster[u]);
       for (std::uint32_t u : neighbours[queue[head]])
         if (out.cluster[u] == no_cluster) out.cluster[u] = out.cluster[queue[head]], queue.push_back(u);
+    }
   };
   for (std::uint32_t c = 0; c < count; ++c)
     if (seed[c] != no_cluster) add_seed(seed[c]);
