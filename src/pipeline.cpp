@@ -8,6 +8,8 @@
 #include "sherd/seed_order.h"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
@@ -496,18 +498,20 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     const FaceAnalysis a = analyse_faces(piece.analysis, params);
     add_timings(r.timings, a.timings);
     timed(r.timings, "carry_back", [&] {
-      std::vector<std::int32_t> face(piece.vertices.size(), -1);
-      for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
-        const std::uint32_t from = piece.cluster.empty() ? static_cast<std::uint32_t>(i) : piece.cluster[i];
-        const std::uint32_t v = piece.vertices[i];
-        if (from == no_cluster || a.labels.face_of_vertex[from] < 0) continue;
-        face[i] = a.labels.face_of_vertex[from];
-        r.roughness[v] = a.roughness[from];
-        r.rough[v] = a.rough[from];
-        if (!a.fit_residual.empty()) r.fit_residual[v] = a.fit_residual[from];
-      }
-      for (std::size_t i = 0; i < piece.vertices.size(); ++i)
-        if (face[i] >= 0) r.labels.face_of_vertex[piece.vertices[i]] = face[i] + r.labels.count;
+      // The piece's vertices are distinct: each i writes its own vertex.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, piece.vertices.size(), 16384),
+                        [&](const auto& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            const std::uint32_t from =
+                                piece.cluster.empty() ? static_cast<std::uint32_t>(i) : piece.cluster[i];
+                            const std::uint32_t v = piece.vertices[i];
+                            if (from == no_cluster || a.labels.face_of_vertex[from] < 0) continue;
+                            r.labels.face_of_vertex[v] = a.labels.face_of_vertex[from] + r.labels.count;
+                            r.roughness[v] = a.roughness[from];
+                            r.rough[v] = a.rough[from];
+                            if (!a.fit_residual.empty()) r.fit_residual[v] = a.fit_residual[from];
+                          }
+                        });
     });
     r.labels.count += a.labels.count;
     r.fracture.insert(r.fracture.end(), a.fracture.begin(), a.fracture.end());

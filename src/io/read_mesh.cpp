@@ -270,7 +270,11 @@ void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face
   });
   std::vector<std::uint8_t> used(n, 0);
   std::size_t kept = 0;
+  constexpr std::size_t ahead = 16;  // the used marks asked for early, as the corners above
   for (std::size_t i = 0; i < triangles.size(); ++i) {
+    if (i + ahead < triangles.size())
+      for (const std::uint32_t c : triangles[i + ahead])
+        if (c < n) __builtin_prefetch(used.data() + c, 1);
     const Triangle t = triangles[i];
     switch (verdict[i]) {
       case bad_corner:
