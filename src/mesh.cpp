@@ -18,21 +18,21 @@ namespace {
 /// last are left out). A counting sort in consecutive runs of items, each
 /// run counted and then scattered on a thread of its own, run p's items
 /// after those of the runs before it in every row: the rows come out as one
-/// pass over all items gives them (that pass, on one thread, took 0.13 s
-/// for the vertex-triangle rows and 0.2 s for the triangle order of a
-/// 3.94M-vertex scan). One count per row and run. Rows are asked for a few
-/// items ahead, so that their cache misses overlap.
+/// pass over all items gives them. Rows are asked for 16 items ahead, so
+/// that their cache misses overlap (the triangle order reads a shuffled
+/// file's triangles: 0.15–0.19 s for a 3.94M-vertex scan on one thread,
+/// 0.10–0.13 s in two runs).
 template <class RowsOf>
 Csr sort_into_rows(std::size_t count, std::size_t rows, RowsOf&& rows_of) {
   constexpr std::size_t ahead = 16;
   const auto threads = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
   const std::size_t parts = std::clamp<std::size_t>(count / (1 << 18), 1, std::min<std::size_t>(threads, 4));
   const auto run_start = [&](std::size_t p) { return count * p / parts; };
-  // For each run: items counted per row, then where its next item goes;
-  // run 0 uses the offsets' own array, which at the end holds where each
-  // row's run 1 starts (or the next row starts), the last run's where the
-  // next row starts: the offsets, one place on. So the sort needs one
-  // array per row fewer than runs besides the offsets.
+  // Per run and row: the run's items counted, then where its next one
+  // goes. Run 0 keeps these in the offsets' own array; once all are
+  // scattered, the last run's cursors are where each next row starts,
+  // which is the offsets one place on. So besides the offsets the sort
+  // needs one array per run after the first.
   Csr csr;
   csr.offsets.assign(rows + 1, 0);
   // Allocated here, not on the threads: a worker's block stayed in its
