@@ -224,11 +224,12 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
     queue.push_back(v);
   };
   std::size_t head = 0;
-  // The queue's order jumps about the mesh, every vertex's row and its
-  // neighbours' regions a cache miss: those of the vertices a few places
-  // ahead in the queue (already in it) are asked for early.
-  // Three steps: the row's offset, then (once that has come) its items,
-  // then their regions.
+  // The queue's order jumps about the mesh, so every vertex's row and its
+  // neighbours' regions were cache misses, one after another. They are
+  // asked for early, for vertices already in the queue, in three steps:
+  // the row's offset, then (once that has come) its items, then their
+  // regions (on one thread at 3.94M vertices: 0.70-0.76 s -> 0.57-0.59 s
+  // for the whole resampling).
   constexpr std::size_t offset_ahead = 24, row_ahead = 16, regions_ahead = 8;
   const auto grow = [&] {
     for (; head < queue.size(); ++head) {
