@@ -228,8 +228,8 @@ ResampledMesh resample(const Mesh& mesh, const Csr& neighbours, std::size_t targ
   // neighbours' regions were cache misses, one after another. They are
   // asked for early, for vertices already in the queue, in three steps:
   // the row's offset, then (once that has come) its items, then their
-  // regions (on one thread at 3.94M vertices: 0.70-0.76 s -> 0.57-0.59 s
-  // for the whole resampling).
+  // regions (the whole resampling of 3.94M vertices: 0.70–0.76 s before,
+  // 0.57–0.59 s after).
   constexpr std::size_t offset_ahead = 24, row_ahead = 16, regions_ahead = 8;
   const auto grow = [&] {
     for (; head < queue.size(); ++head) {
