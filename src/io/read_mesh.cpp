@@ -249,13 +249,14 @@ void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face
   // Each triangle judged in parallel: the area test reads its corners'
   // positions, at random in a shuffled file (on a 3.94M-vertex scan most
   // of reading went there). Then, in file order on one thread, the first
-  // bad corner is reported, the dropped counted and the rest kept.
+  // bad corner is reported, the dropped counted and the rest kept. Both
+  // passes ask for the corners' memory 16 triangles ahead
+  // (__builtin_prefetch), so that the cache misses overlap instead of
+  // coming one after another.
+  constexpr std::size_t ahead = 16;
   enum Verdict : std::uint8_t { keep, bad_corner, repeated_corner, zero_area };
   const auto verdict = std::make_unique_for_overwrite<Verdict[]>(triangles.size());  // every entry written
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16384), [&](const auto& range) {
-    // Corners asked for 16 triangles ahead (__builtin_prefetch), so that the
-    // cache misses overlap instead of coming one after another.
-    constexpr std::size_t ahead = 16;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       if (i + ahead < range.end())
         for (const std::uint32_t c : triangles[i + ahead])
@@ -270,7 +271,6 @@ void keep_usable_triangles(std::vector<Triangle>&& triangles, const FaceOf& face
   });
   std::vector<std::uint8_t> used(n, 0);
   std::size_t kept = 0;
-  constexpr std::size_t ahead = 16;  // the used marks asked for early, as the corners above
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     if (i + ahead < triangles.size())
       for (const std::uint32_t c : triangles[i + ahead])
