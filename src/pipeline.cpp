@@ -1,20 +1,20 @@
 #include "sherd/pipeline.h"
 
-#include "concurrent_sets.h"
-
-#include "sherd/edge_points.h"
-#include "sherd/errors.h"
-#include "sherd/normals.h"
-#include "sherd/seed_order.h"
-
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <chrono>
 #include <numeric>
 #include <tuple>
+
+#include "concurrent_sets.h"
+#include "sherd/edge_points.h"
+#include "sherd/errors.h"
+#include "sherd/normals.h"
+#include "sherd/seed_order.h"
 
 namespace sherd {
 namespace {
@@ -209,25 +209,57 @@ StageCounts& StageCounts::operator+=(const StageCounts& o) {
 
 namespace {
 
-/// Stages 1–3 and 6 on `p`, whose mesh, order and adjacency are set.
-void prepare_surface(PreparedMesh& p, std::span<const std::uint8_t> boundary_edge, const SmoothingParams& smoothing,
-                     const RoughnessParams& roughness) {
+/// Stages 1–3 and 6 on `p`, whose mesh, order and adjacency are set, and
+/// with `faces` stages 4–5 for its parameters: the seed order and stages
+/// 4–5 (one thread) run beside the roughness (parallel), which reads
+/// neither. Their timings overlap.
+void prepare_surface(PreparedMesh& p, std::span<const std::uint8_t> boundary_edge,
+                     const SmoothingParams& smoothing, const RoughnessParams& roughness,
+                     const SegmentParams* faces) {
   p.smoothing = smoothing;
   p.roughness_params = roughness;
   auto& t = p.timings;
   p.smoothed = timed(t, "smoothing", [&] { return laplace_smooth(p.mesh.positions, p.neighbours, boundary_edge, smoothing); });
   p.normals = timed(t, "normals", [&] { return vertex_normals(p.smoothed, p.mesh.triangles, p.triangles_of_vertex); });
-  p.seeds = timed(t, "seed_order", [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
-  timed(t, "roughness", [&] {
-    p.bending = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge);
-    p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness, p.normals,
-                                      roughness.fit_residual ? &p.fit_residual : nullptr);
-  });
+  StageTimings growing_timings, roughness_timings;
+  tbb::parallel_invoke(
+      [&] {
+        p.seeds = timed(growing_timings, "seed_order",
+                        [&] { return seed_order(flatness(p.normals, p.neighbours), p.neighbours); });
+        if (!faces) return;
+        p.grown = grow_faces(p.normals, p.neighbours, p.seeds, faces->growing, faces->noise, faces->thin);
+        add_timings(growing_timings, p.grown->timings);
+      },
+      [&] {
+        timed(roughness_timings, "roughness", [&] {
+          p.bending = bending_energy(p.smoothed, p.normals, p.neighbours, p.mean_edge);
+          p.roughness = integrate_over_ball(p.smoothed, p.bending, p.neighbours, p.mean_edge, roughness,
+                                            p.normals, roughness.fit_residual ? &p.fit_residual : nullptr);
+        });
+      });
+  add_timings(t, growing_timings);
+  add_timings(t, roughness_timings);
 }
 
 }  // namespace
 
-PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing, const RoughnessParams& roughness) {
+GrownFaces grow_faces(std::span<const Vec3> normals, const Csr& neighbours,
+                      std::span<const std::uint32_t> seeds, const RegionGrowingParams& growing,
+                      const NoiseFaceParams& noise, const ThinFaceParams& thin) {
+  GrownFaces g;
+  g.growing = growing, g.noise = noise, g.thin = thin;
+  auto& t = g.timings;
+  g.labels = timed(t, "region_growing", [&] { return grow_regions(normals, neighbours, seeds, growing); });
+  g.grown_faces = g.labels.count;
+  g.noise_faces_merged =
+      timed(t, "noise_faces", [&] { return merge_noise_faces(g.labels, normals, neighbours, noise); });
+  g.thin_faces_dissolved =
+      timed(t, "thin_faces", [&] { return dissolve_thin_faces(g.labels, normals, neighbours, thin); });
+  return g;
+}
+
+PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing,
+                              const RoughnessParams& roughness, const SegmentParams* faces) {
   PreparedMesh p;
   timed(p.timings, "vertex_order", [&] {
     p.order = spatial_order(mesh);
@@ -239,7 +271,7 @@ PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing
     p.neighbours = vertex_neighbours(p.mesh, p.triangles_of_vertex, &boundary_edge);
     p.mean_edge = mean_edge_length(p.mesh, p.neighbours);
   });
-  prepare_surface(p, boundary_edge, smoothing, roughness);
+  prepare_surface(p, boundary_edge, smoothing, roughness, faces);
   return p;
 }
 
@@ -248,10 +280,17 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   FaceAnalysis r;
   StageCounts& counts = r.counts;
   auto& t = r.timings;
-  FaceLabels grown = timed(t, "region_growing", [&] { return grow_regions(p.normals, p.neighbours, p.seeds, params.growing); });
-  counts.grown_faces = grown.count;
-  counts.noise_faces_merged = timed(t, "noise_faces", [&] { return merge_noise_faces(grown, p.normals, p.neighbours, params.noise); });
-  counts.thin_faces_dissolved = timed(t, "thin_faces", [&] { return dissolve_thin_faces(grown, p.normals, p.neighbours, params.thin); });
+  // Stages 4–5 as prepared, unless they were prepared for other parameters.
+  const bool prepared = p.grown && p.grown->grown_with(params.growing, params.noise, params.thin);
+  GrownFaces grown_faces =
+      prepared ? GrownFaces{}
+               : grow_faces(p.normals, p.neighbours, p.seeds, params.growing, params.noise, params.thin);
+  const GrownFaces& g = prepared ? *p.grown : grown_faces;
+  FaceLabels grown = g.labels;
+  counts.grown_faces = g.grown_faces;
+  counts.noise_faces_merged = g.noise_faces_merged;
+  counts.thin_faces_dissolved = g.thin_faces_dissolved;
+  if (!prepared) add_timings(t, g.timings);
   // ϖ always comes from e_{k,r}: the cylinder rule needs rough points that
   // see creases. The faces are judged by the fit residual when there is one.
   const auto interior = face_interior(grown, p.neighbours, params.face_types.seam_rings);
@@ -448,9 +487,9 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
         return resample(whole, piece_count > 1 ? own_neighbours : p.neighbours, params.resampling.analysis_vertices);
       });
       piece.cluster = std::move(coarse.cluster);
-      piece.analysis = prepare_analysis(coarse.mesh, params.smoothing, params.roughness);
+      piece.analysis = prepare_analysis(coarse.mesh, params.smoothing, params.roughness, &params);
     } else if (piece_count > 1) {
-      piece.analysis = prepare_analysis(own, params.smoothing, params.roughness);
+      piece.analysis = prepare_analysis(own, params.smoothing, params.roughness, &params);
     } else {
       // The scan itself, already in internal order with its adjacency.
       PreparedMesh& a = piece.analysis;
@@ -462,7 +501,7 @@ PreparedScan prepare(const Mesh& input, const SegmentParams& params) {
       a.neighbours = p.neighbours;
       a.triangles_of_vertex = p.triangles_of_vertex;
       a.mean_edge = p.mean_edge;
-      prepare_surface(a, boundary_edge, params.smoothing, params.roughness);
+      prepare_surface(a, boundary_edge, params.smoothing, params.roughness, &params);
     }
     piece.analysis_edge = piece.analysis.mean_edge;
     add_timings(t, piece.analysis.timings);

@@ -234,6 +234,24 @@ TEST(Pipeline, MostlyTinyFacesAreSaidToBeOverSegmented) {
   EXPECT_FALSE(warns(segment(test::box_with_rough_top(2.0, 1.5, 1.0, 0.02, 3.0).mesh()), "over-segmented"));
 }
 
+// prepare grows the faces for its parameters beside the roughness; a
+// segment with other growing parameters must grow them again, as a run
+// from scratch does.
+TEST(Pipeline, PreparedScanGrowsFacesAgainForOtherGrowingParams) {
+  const Mesh mesh = test::box_with_rough_top(2.0, 1.5, 1.0, 0.04, 1.0).mesh();
+  const PreparedScan prepared = prepare(mesh);
+  SegmentParams narrow;
+  narrow.growing.beta = 4;
+  const SegmentResult as_prepared = segment(prepared, SegmentParams{});
+  const SegmentResult regrown = segment(prepared, narrow);
+  const SegmentResult fresh = segment(mesh, narrow);
+  ASSERT_NE(regrown.counts.grown_faces, as_prepared.counts.grown_faces);
+  EXPECT_EQ(regrown.counts.grown_faces, fresh.counts.grown_faces);
+  EXPECT_EQ(regrown.labels.face_of_vertex, fresh.labels.face_of_vertex);
+  EXPECT_EQ(regrown.fracture, fresh.fracture);
+  EXPECT_EQ(as_prepared.labels.face_of_vertex, segment(mesh).labels.face_of_vertex);
+}
+
 TEST(Pipeline, PreparedScanRejectsOtherSmoothing) {
   auto builder = test::box(1.0, 1.0, 1.0, 0.1);
   const PreparedScan prepared = prepare(builder.mesh());

@@ -16,6 +16,7 @@ namespace sherd {
 struct NoiseFaceParams {
   /// K: faces with fewer vertices are noise. Default 10, the paper's value.
   int min_vertices = 10;
+  bool operator==(const NoiseFaceParams&) const = default;
 };
 
 /// Merges the noise faces of `labels` in place; ids are compacted after.

@@ -10,8 +10,10 @@
 // `prepare` computes everything that depends only on the mesh and the
 // prepare-time parameters (resampling, smoothing, ball radius): adjacency,
 // pieces, analysis meshes, smoothed positions, normals, seed order,
-// roughness. `segment` runs the rest, so parameter sweeps and calibration
-// prepare once and segment many times.
+// roughness; and, beside the roughness, the faces grown for its growing
+// parameters. `segment` runs the rest (growing the faces again when its
+// growing parameters differ), so parameter sweeps and calibration prepare
+// once and segment many times.
 #pragma once
 
 #include "sherd/descriptors.h"
@@ -65,6 +67,31 @@ struct SegmentParams {
 /// Wall-clock seconds per stage, in the order they ran.
 using StageTimings = std::vector<std::pair<std::string, double>>;
 
+/// Stages 4–5 of one analysis mesh: the faces region growing found, with
+/// noise and thin faces dissolved, and the parameters they were found with.
+struct GrownFaces {
+  RegionGrowingParams growing;
+  NoiseFaceParams noise;
+  ThinFaceParams thin;
+  FaceLabels labels;
+  std::int32_t grown_faces = 0;  ///< before noise and thin faces
+  std::size_t noise_faces_merged = 0;
+  std::size_t thin_faces_dissolved = 0;
+  StageTimings timings;
+  /// Whether these faces were grown with these parameters.
+  [[nodiscard]] bool grown_with(const RegionGrowingParams& g, const NoiseFaceParams& n,
+                                const ThinFaceParams& t) const {
+    return growing == g && noise == n && thin == t;
+  }
+};
+
+/// Stages 4–5 on `normals` from `seeds` (region_growing.h, noise_faces.h,
+/// thin_faces.h).
+[[nodiscard]] GrownFaces grow_faces(std::span<const Vec3> normals, const Csr& neighbours,
+                                    std::span<const std::uint32_t> seeds,
+                                    const RegionGrowingParams& growing = {},
+                                    const NoiseFaceParams& noise = {}, const ThinFaceParams& thin = {});
+
 /// One analysis mesh (a piece of a scan, resampled or as it is) with
 /// everything stages 4–7 read, in the internal (Morton) vertex order.
 struct PreparedMesh {
@@ -81,6 +108,12 @@ struct PreparedMesh {
   std::vector<float> bending;        ///< e_k·ℓ²
   std::vector<float> roughness;      ///< e_{k,r}
   std::vector<float> fit_residual;   ///< when roughness_params.fit_residual
+  /// Stages 4–5, when `prepare` was asked for them. They read only the
+  /// normals and seeds, so they run beside the roughness: region growing
+  /// holds one thread, and the roughness's parallel loop has the others
+  /// meanwhile (35k vertices on 2 cores: whole process 0.94× as long).
+  /// analyse_faces grows the faces again when its parameters differ.
+  std::optional<GrownFaces> grown;
   StageTimings timings;
 };
 
@@ -184,9 +217,11 @@ struct SegmentResult {
 inline constexpr std::size_t min_piece_vertices = 100;
 
 /// Stages 1–3 and 6 (adjacency, smoothing, normals, seed order, roughness)
-/// of one analysis mesh, on a copy of `mesh` in internal order.
+/// of one analysis mesh, on a copy of `mesh` in internal order; with
+/// `faces`, stages 4–5 for its parameters too, beside the roughness.
 [[nodiscard]] PreparedMesh prepare_analysis(const Mesh& mesh, const SmoothingParams& smoothing = {},
-                                            const RoughnessParams& roughness = {});
+                                            const RoughnessParams& roughness = {},
+                                            const SegmentParams* faces = nullptr);
 
 /// Stages 4–7 on one analysis mesh.
 /// \throw InvalidParams when a parameter is out of range.

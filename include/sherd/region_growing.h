@@ -20,6 +20,7 @@ struct RegionGrowingParams {
   /// β, proximity threshold in degrees (no value in the paper). Default
   /// chosen by the quality sweep (bench/README.md).
   double beta = 12.0;
+  bool operator==(const RegionGrowingParams&) const = default;
 };
 
 /// Faces grown from `seeds` (see seed_order) over the vertex normals.

@@ -21,6 +21,7 @@ struct ThinFaceParams {
   /// Rings a face must reach from its seam to stay (0 = keep every face).
   /// Default chosen by the quality sweep (bench/README.md).
   int min_width = 2;
+  bool operator==(const ThinFaceParams&) const = default;
 };
 
 /// Dissolves the thin faces of `labels` in place (ids compacted after).
