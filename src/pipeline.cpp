@@ -317,19 +317,22 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
     });
   };
   auto types = judge_faces();
+  const auto scale_check_input = [&](const FaceLabels& faces, std::span<const std::uint8_t> fracture) {
+    return ScaleCheckInput{
+        .positions = p.smoothed,
+        .normals = p.normals,
+        .bending = p.bending,
+        .neighbours = p.neighbours,
+        .mean_edge = p.mean_edge,
+        .faces = faces,
+        .interior = interior,
+        .fracture = fracture,
+        .roughness = p.roughness_params,
+        .threshold = params.roughness.fit_residual ? params.fit_threshold : params.threshold,
+        .tau = params.face_types.tau};
+  };
   r.scale = timed(t, "roughness_scale", [&] {
-    return choose_roughness_scale({.positions = p.smoothed,
-                                   .normals = p.normals,
-                                   .bending = p.bending,
-                                   .neighbours = p.neighbours,
-                                   .mean_edge = p.mean_edge,
-                                   .faces = grown,
-                                   .interior = interior,
-                                   .fracture = types,
-                                   .roughness = p.roughness_params,
-                                   .threshold = params.roughness.fit_residual ? params.fit_threshold : params.threshold,
-                                   .tau = params.face_types.tau},
-                                  params.roughness_scale);
+    return choose_roughness_scale(scale_check_input(grown, types), params.roughness_scale);
   });
   if (r.scale.ball_radius != p.roughness_params.ball_radius) {
     timed(t, "roughness", [&] {
@@ -345,19 +348,37 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   std::vector<std::uint8_t> rough = rough_points(*roughness, r.threshold.value);
   const RoughThreshold& judged = r.fit_threshold ? *r.fit_threshold : r.threshold;
   const std::span<const float> judged_roughness = r.fit_threshold ? *fit_residual : *roughness;
-  // Skipped when the split is weak: the patches would be as uncertain.
-  counts.rough_patches_split = timed(t, "rough_patches", [&] {
-    if (judged.weak) return std::size_t{0};
-    return split_rough_patches(grown, types, interior, judged_roughness, judged.value, p.neighbours,
-                               params.face_types.seam_rings, params.patches);
-  });
-  const SeamCounts seams = timed(t, "seams", [&] { return place_seams(grown, types, p.normals, p.neighbours, params.seams); });
-  counts.edge_strips_dissolved = seams.strips_dissolved;
-  counts.seam_vertices_moved = seams.vertices_moved;
-  counts.faces_before_merging = grown.count;
-  MergeResult merged = timed(t, "merging", [&] {
-    return merge_faces(grown, types, p.smoothed, p.normals, p.neighbours, rough, params.merging);
-  });
+  // Where the break was found, the converse scale check (the types at the
+  // largest ball against these) only reports, so it runs beside the stages
+  // below, mostly on one thread, on a copy of the faces they change.
+  const FaceLabels typed_faces = r.scale.break_found ? grown : FaceLabels{};
+  const std::vector<std::uint8_t> typed = r.scale.break_found ? types : std::vector<std::uint8_t>{};
+  StageTimings check_timings;
+  MergeResult merged;
+  tbb::parallel_invoke(
+      [&] {
+        if (!r.scale.break_found) return;
+        r.larger_ball = timed(check_timings, "roughness_scale", [&] {
+          return types_at_larger_ball(scale_check_input(typed_faces, typed), params.roughness_scale);
+        });
+      },
+      [&] {
+        // Skipped when the split is weak: the patches would be as uncertain.
+        counts.rough_patches_split = timed(t, "rough_patches", [&] {
+          if (judged.weak) return std::size_t{0};
+          return split_rough_patches(grown, types, interior, judged_roughness, judged.value, p.neighbours,
+                                     params.face_types.seam_rings, params.patches);
+        });
+        const SeamCounts seams = timed(
+            t, "seams", [&] { return place_seams(grown, types, p.normals, p.neighbours, params.seams); });
+        counts.edge_strips_dissolved = seams.strips_dissolved;
+        counts.seam_vertices_moved = seams.vertices_moved;
+        counts.faces_before_merging = grown.count;
+        merged = timed(t, "merging", [&] {
+          return merge_faces(grown, types, p.smoothed, p.normals, p.neighbours, rough, params.merging);
+        });
+      });
+  add_timings(t, check_timings);
   counts.similar_merges = merged.similar_merges;
   counts.enclosed_merges = merged.enclosed_merges;
   counts.cylinder_merges = merged.cylinder_merges;
@@ -392,6 +413,18 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
         "fracture labels (--ball-radius-max-factor 1 keeps {:g})",
         p.roughness_params.ball_radius, r.scale.ball_radius, r.scale.ball_radius * p.mean_edge,
         100 * r.scale.turned_share, r.scale.ball_radius, p.roughness_params.ball_radius));
+  if (r.larger_ball.turned_original >= unstable_types_share)
+    r.warnings.push_back(fmt::format(
+        "face types depend on the scale: a roughness ball of {:g} edge lengths instead of {:g} turns {:.0f}% "
+        "of the "
+        "surface from fracture to original, where a break reads rougher at a larger ball, not smoother; the "
+        "faces "
+        "called fracture may be original surface with bumps or noise at the ball's scale, rougher there than "
+        "a gentle "
+        "break, and the types the wrong way round; look at the picture (--render), and with labelled "
+        "fragments of "
+        "this kind, sherd calibrate fits the thresholds",
+        r.larger_ball.ball_radius, p.roughness_params.ball_radius, 100 * r.larger_ball.turned_original));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
   const std::vector<std::size_t> sizes = face_sizes(merged.labels);
@@ -555,16 +588,18 @@ SegmentResult segment(const PreparedScan& p, const SegmentParams& params) {
     r.labels.count += a.labels.count;
     r.fracture.insert(r.fracture.end(), a.fracture.begin(), a.fracture.end());
     r.counts += a.counts;
-    PieceReport report{.vertices = piece.vertices.size(),
-                       .analysis_vertices = piece.analysis.mesh.vertex_count(),
-                       .analysis_edge = piece.analysis_edge,
-                       .resampled = !piece.cluster.empty(),
-                       .faces = a.labels.count,
-                       .fracture_faces = static_cast<std::size_t>(std::count(a.fracture.begin(), a.fracture.end(), 1)),
-                       .threshold = a.threshold,
-                       .fit_threshold = a.fit_threshold,
-                       .ball_radius = a.scale.ball_radius,
-                       .ball_radius_length = a.scale.ball_radius * piece.analysis_edge};
+    PieceReport report{
+        .vertices = piece.vertices.size(),
+        .analysis_vertices = piece.analysis.mesh.vertex_count(),
+        .analysis_edge = piece.analysis_edge,
+        .resampled = !piece.cluster.empty(),
+        .faces = a.labels.count,
+        .fracture_faces = static_cast<std::size_t>(std::count(a.fracture.begin(), a.fracture.end(), 1)),
+        .threshold = a.threshold,
+        .fit_threshold = a.fit_threshold,
+        .ball_radius = a.scale.ball_radius,
+        .ball_radius_length = a.scale.ball_radius * piece.analysis_edge,
+        .larger_ball_turns_original = a.larger_ball.turned_original};
     if (k == 0) {
       r.threshold = a.threshold;
       r.fit_threshold = a.fit_threshold;

@@ -22,52 +22,97 @@ std::vector<std::uint32_t> sample_centres(const FaceLabels& faces, std::span<con
   return centres;
 }
 
+/// The faces judged again at larger balls, on the sampled centres.
+class LargerBalls {
+ public:
+  LargerBalls(const ScaleCheckInput& in, const RoughnessScaleParams& params)
+      : in_(in), every_(std::max(1, params.sample_every)), size_(in.faces.count, 0) {
+    for (std::int32_t f : in.faces.face_of_vertex)
+      if (f >= 0) ++size_[f], ++labelled_;
+    for (std::int32_t f = 0; f < in.faces.count; ++f) fracture_ += in.fracture[f] ? size_[f] : 0;
+    // A threshold given by hand was chosen for the scale it was given at.
+    if (params.max_factor <= 1 || in.threshold.fixed || in.faces.count == 0) return;
+    for (int step = 1; 1 + 0.25 * step <= params.max_factor + 1e-9; ++step)
+      ladder_.push_back(in.roughness.ball_radius * (1 + 0.25 * step));
+  }
+  /// Picks the ball centres; before the first turned_at.
+  void sample() {
+    centres_ = sample_centres(in_.faces, in_.interior, every_);
+    sampled_.assign(in_.positions.size(), 0);
+    for (std::uint32_t v : centres_) sampled_[v] = 1;
+  }
+  /// The radii to try, in steps of r/4 up to r·max_factor (empty: no check).
+  [[nodiscard]] const std::vector<double>& ladder() const { return ladder_; }
+  [[nodiscard]] double fracture_share() const { return share(fracture_); }
+
+  struct Turned {
+    double to_fracture = 0, to_original = 0;  ///< shares of the vertices
+  };
+  /// The shares of the vertices that a ball of `radius` turns to fracture
+  /// and to original.
+  [[nodiscard]] Turned turned_at(double radius) const {
+    RoughnessParams larger = in_.roughness;
+    larger.ball_radius = radius;
+    std::vector<float> fit;
+    std::vector<float> e_kr =
+        integrate_over_ball(in_.positions, in_.bending, in_.neighbours, in_.mean_edge, larger, in_.normals,
+                            larger.fit_residual ? &fit : nullptr, centres_);
+    const std::vector<float>& judged = larger.fit_residual ? fit : e_kr;
+    const FaceRoughness medians = face_roughness(in_.faces, sampled_, judged);
+    const RoughThreshold threshold = choose_rough_threshold(medians.median, in_.threshold, medians.vertices);
+    const std::vector<std::uint8_t> types =
+        classify_faces(in_.faces, sampled_, rough_points(judged, threshold.value), in_.tau);
+    std::size_t to_fracture = 0, to_original = 0;
+    for (std::int32_t f = 0; f < in_.faces.count; ++f) {
+      if (types[f] && !in_.fracture[f]) to_fracture += size_[f];
+      if (!types[f] && in_.fracture[f]) to_original += size_[f];
+    }
+    return {share(to_fracture), share(to_original)};
+  }
+
+ private:
+  [[nodiscard]] double share(std::size_t count) const {
+    return labelled_ ? static_cast<double>(count) / static_cast<double>(labelled_) : 0.0;
+  }
+  const ScaleCheckInput& in_;
+  int every_;
+  std::vector<std::size_t> size_;
+  std::size_t labelled_ = 0, fracture_ = 0;
+  std::vector<double> ladder_;
+  std::vector<std::uint32_t> centres_;
+  std::vector<std::uint8_t> sampled_;
+};
+
 }  // namespace
 
 RoughnessScale choose_roughness_scale(const ScaleCheckInput& in, const RoughnessScaleParams& params) {
   const double base = in.roughness.ball_radius;
-  RoughnessScale chosen{base, 0.0};
-  // A threshold given by hand was chosen for the scale it was given at.
-  if (params.max_factor <= 1 || in.threshold.fixed || in.faces.count == 0) return chosen;
-  std::vector<std::size_t> size(in.faces.count, 0);
-  std::size_t labelled = 0;
-  for (std::int32_t f : in.faces.face_of_vertex)
-    if (f >= 0) ++size[f], ++labelled;
-  std::size_t fracture = 0;
-  for (std::int32_t f = 0; f < in.faces.count; ++f) fracture += in.fracture[f] ? size[f] : 0;
-  if (static_cast<double>(fracture) >= params.found_fracture_share * static_cast<double>(labelled)) return chosen;
-  const std::vector<std::uint32_t> centres = sample_centres(in.faces, in.interior, std::max(1, params.sample_every));
-  std::vector<std::uint8_t> sampled(in.positions.size(), 0);
-  for (std::uint32_t v : centres) sampled[v] = 1;
-  // Share of the vertices that a ball of `radius` turns to fracture.
-  const auto turned_at = [&](double radius) {
-    RoughnessParams larger = in.roughness;
-    larger.ball_radius = radius;
-    std::vector<float> fit;
-    std::vector<float> e_kr = integrate_over_ball(in.positions, in.bending, in.neighbours, in.mean_edge, larger, in.normals,
-                                                  larger.fit_residual ? &fit : nullptr, centres);
-    const std::vector<float>& judged = larger.fit_residual ? fit : e_kr;
-    const FaceRoughness medians = face_roughness(in.faces, sampled, judged);
-    const RoughThreshold threshold = choose_rough_threshold(medians.median, in.threshold, medians.vertices);
-    const std::vector<std::uint8_t> types =
-        classify_faces(in.faces, sampled, rough_points(judged, threshold.value), in.tau);
-    std::size_t turned = 0;
-    for (std::int32_t f = 0; f < in.faces.count; ++f)
-      if (types[f] && !in.fracture[f]) turned += size[f];
-    return labelled ? static_cast<double>(turned) / static_cast<double>(labelled) : 0.0;
-  };
+  RoughnessScale chosen{base, 0.0, false};
+  LargerBalls balls(in, params);
+  const std::vector<double>& ladder = balls.ladder();
+  if (ladder.empty()) return chosen;
+  if (balls.fracture_share() >= params.found_fracture_share) {
+    chosen.break_found = true;
+    return chosen;
+  }
+  balls.sample();
   // The largest ball first: a break that reads smooth at every ball of the
   // ladder turns the most at the largest (measured: what a ball turns grows
   // with it), so most meshes need only that one. Then the smallest ball
   // that turns enough.
-  std::vector<double> ladder;
-  for (int step = 1; 1 + 0.25 * step <= params.max_factor + 1e-9; ++step) ladder.push_back(base * (1 + 0.25 * step));
-  if (ladder.empty()) return chosen;
-  const double largest = turned_at(ladder.back());
+  const double largest = balls.turned_at(ladder.back()).to_fracture;
   if (largest < params.switch_share) return chosen;
   for (std::size_t k = 0; k + 1 < ladder.size(); ++k)
-    if (const double share = turned_at(ladder[k]); share >= params.switch_share) return {ladder[k], share};
-  return {ladder.back(), largest};
+    if (const double share = balls.turned_at(ladder[k]).to_fracture; share >= params.switch_share)
+      return {ladder[k], share, false};
+  return {ladder.back(), largest, false};
+}
+
+TypesAtLargerBall types_at_larger_ball(const ScaleCheckInput& in, const RoughnessScaleParams& params) {
+  LargerBalls balls(in, params);
+  if (balls.ladder().empty()) return {};
+  balls.sample();
+  return {balls.ladder().back(), balls.turned_at(balls.ladder().back()).to_original};
 }
 
 }  // namespace sherd

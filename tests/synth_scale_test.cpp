@@ -2,8 +2,10 @@
 // of the generator's relief reads smooth at the default ball, and the scale
 // check (roughness_scale.h) types it at a larger one and says so; where no
 // ball of the check sees it, the little fracture left is said to be
-// suspect; breaks with the generator's own relief keep the default ball
-// and get neither warning.
+// suspect; where a gentle break reads smoother than a bumpy original
+// surface and the types come out the wrong way round, the larger ball
+// turns the "fracture" original and that is said; breaks with the
+// generator's own relief keep the default ball and get no warning.
 #include "sherd/pipeline.h"
 #include "sherd/synth.h"
 
@@ -75,6 +77,19 @@ TEST(ScaleCheck, BreakNoBallSeesLeavesLittleFractureAndSaysSo) {
   EXPECT_TRUE(warns(r, "little fracture found"));
 }
 
+TEST(ScaleCheck, InvertedTypesOfABumpySurfaceAreSaidToDependOnTheScale) {
+  // An abraded, noisy organic shape at 10k vertices (`sherd synth --sites 5
+  // --roughness 0.006 --vertices 10000`, seed 1, the second organic
+  // fragment) whose gentle break reads smoother than its bumpy skin: every
+  // face comes out the wrong type. A ball 1.5 times as large turns most of
+  // the "fracture" original, which a break never does.
+  const SynthFragment f = make_fragment(fragment(SynthObject::organic, 12000037, 0.006, 2.5, 5, 10000));
+  const SegmentResult r = segment(f.mesh);
+  EXPECT_LT(balanced_accuracy(r, f), 0.3);
+  EXPECT_GE(r.pieces.front().larger_ball_turns_original, unstable_types_share);
+  EXPECT_TRUE(warns(r, "face types depend on the scale"));
+}
+
 TEST(ScaleCheck, BreaksWithTheGeneratorsReliefKeepTheDefaultBall) {
   for (const SynthObject object : all_synth_objects()) {
     const SynthFragment f = make_fragment(fragment(object, 11, 0.02, 2.5));
@@ -82,6 +97,8 @@ TEST(ScaleCheck, BreaksWithTheGeneratorsReliefKeepTheDefaultBall) {
     EXPECT_EQ(r.pieces.front().ball_radius, 2.0) << to_string(object);
     EXPECT_FALSE(warns_of_a_smooth_break(r)) << to_string(object);
     EXPECT_FALSE(warns(r, "little fracture found")) << to_string(object);
+    EXPECT_LT(r.pieces.front().larger_ball_turns_original, 0.1) << to_string(object);
+    EXPECT_FALSE(warns(r, "face types depend on the scale")) << to_string(object);
   }
 }
 

@@ -141,6 +141,7 @@ struct FaceAnalysis {
   RoughThreshold threshold;                ///< ϖ
   std::optional<RoughThreshold> fit_threshold;  ///< ϖ_fit, when judged by it
   RoughnessScale scale;                    ///< the ball the roughness was judged at
+  TypesAtLargerBall larger_ball;           ///< the converse scale check, where the break was found
   StageCounts counts;
   std::vector<std::string> warnings;
   StageTimings timings;
@@ -186,6 +187,9 @@ struct PieceReport {
   std::optional<RoughThreshold> fit_threshold;
   double ball_radius = 0;                 ///< r used (scale check), in mean edge lengths h
   double ball_radius_length = 0;          ///< r used, mesh units
+  /// Share of the vertices the scale check's largest ball turns from
+  /// fracture to original (roughness_scale.h; 0 where not measured).
+  double larger_ball_turns_original = 0;
 };
 
 /// Everything per vertex or per triangle is in input order; face ids are

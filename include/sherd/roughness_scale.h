@@ -20,6 +20,17 @@
 // 101), on the real scans at most 5 %; on smoother breaks up to 76 %
 // (bench/README.md, "Smooth breaks").
 //
+// The converse, where the break was found: a larger ball reads every
+// face rougher, so it may turn faces from original to fracture but should
+// not turn fracture faces original. Where the largest ball turns
+// `unstable_types_share` of the vertices or more from fracture to original,
+// the faces read rough at r only — original surface with relief at the
+// ball's own scale (bumps, noise), rougher there than a gentle break — and
+// the types are not to be trusted: the pipeline says so. On 384 labelled
+// fragments (10k–200k, gentle to default relief, the real brick) the share
+// was 0.55 on the one whose types came out inverted, at most 0.06 on every
+// other (bench/README.md, "Session 10").
+//
 // The check samples: every `sample_every`-th interior vertex of every face
 // (at least one per face) is a ball centre, which keeps it to a fraction of
 // the roughness stage; a face's type is then the share of its sampled
@@ -46,8 +57,9 @@ struct RoughnessScaleParams {
   /// Share of the vertices that a larger ball must turn from original to
   /// fracture for it to be used.
   double switch_share = 0.3;
-  /// The check runs only where the faces typed at r leave less than this
-  /// share of the vertices fracture: a fragment is broken off, so its break
+  /// Larger balls are tried only where the faces typed at r leave less
+  /// than this share of the vertices fracture (elsewhere only the converse
+  /// is measured, at the largest ball): a fragment is broken off, so its break
   /// is a good part of its surface, and a break found is not looked for
   /// again (a noisy original face, just under ϖ_fit at r, was turned on one
   /// 200k brick whose break r had found).
@@ -60,7 +72,21 @@ struct RoughnessScaleParams {
 struct RoughnessScale {
   double ball_radius = 0;   ///< radius used, in mean edge lengths of the analysis mesh
   double turned_share = 0;  ///< share of the vertices that radius turned to fracture (0 when r stands)
+  /// The faces typed at r left found_fracture_share or more fracture, so
+  /// no larger ball was tried (types_at_larger_ball measures the converse).
+  bool break_found = false;
 };
+
+/// The converse check (see above): the faces judged at the largest ball of
+/// the check.
+struct TypesAtLargerBall {
+  double ball_radius = 0;      ///< in mean edge lengths of the analysis mesh (0: not measured)
+  double turned_original = 0;  ///< share of the vertices that ball turns from fracture to original
+};
+
+/// Share of the vertices at or above which a larger ball turning fracture
+/// faces original makes the types unreliable (see above).
+inline constexpr double unstable_types_share = 0.2;
 
 /// What the check reads: the prepared surface and how the faces were judged
 /// at the given radius.
@@ -81,5 +107,11 @@ struct ScaleCheckInput {
 
 /// The ball radius to judge the faces at (see above).
 [[nodiscard]] RoughnessScale choose_roughness_scale(const ScaleCheckInput& input, const RoughnessScaleParams& params = {});
+
+/// The faces' types at the check's largest ball against those at r (the
+/// converse check, for where the break was found). Nothing is measured
+/// where the check is off or the threshold given by hand.
+[[nodiscard]] TypesAtLargerBall types_at_larger_ball(const ScaleCheckInput& input,
+                                                     const RoughnessScaleParams& params = {});
 
 }  // namespace sherd

@@ -115,7 +115,8 @@ nlohmann::json result_report(const Mesh& mesh, const SegmentResult& r, const Res
                {"fracture_faces", piece.fracture_faces},
                {"roughness_threshold", piece.threshold.value},
                {"ball_radius", piece.ball_radius},
-               {"ball_radius_length", piece.ball_radius_length}};
+               {"ball_radius_length", piece.ball_radius_length},
+               {"larger_ball_turns_original", piece.larger_ball_turns_original}};
     if (piece.fit_threshold) entry["fit_threshold"] = piece.fit_threshold->value;
     pieces.push_back(std::move(entry));
   }
