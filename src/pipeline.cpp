@@ -176,7 +176,8 @@ void validate(const SegmentParams& p) {
           "the ball radius max factor must be in [1, 4]");
   require(p.roughness_scale.switch_share > 0 && p.roughness_scale.switch_share <= 1,
           "the scale switch share must be in (0, 1]");
-  require(p.roughness_scale.sample_every >= 1, "the scale check's sample spacing must be at least 1");
+  require(p.roughness_scale.sample_every >= 1 && p.roughness_scale.converse_sample_every >= 1,
+          "the scale check's sample spacing must be at least 1");
   require(p.face_types.tau >= 0 && p.face_types.tau <= 1, "tau must be in [0, 1]");
   require(p.thin.min_width >= 0 && p.thin.min_width <= 255, "thin face width must be in 0..255");
   require(p.seams.strip_width >= 0 && p.seams.strip_width <= 255, "edge strip width must be in 0..255");

@@ -109,7 +109,9 @@ RoughnessScale choose_roughness_scale(const ScaleCheckInput& in, const Roughness
 }
 
 TypesAtLargerBall types_at_larger_ball(const ScaleCheckInput& in, const RoughnessScaleParams& params) {
-  LargerBalls balls(in, params);
+  RoughnessScaleParams converse = params;
+  converse.sample_every = params.converse_sample_every;
+  LargerBalls balls(in, converse);
   if (balls.ladder().empty()) return {};
   balls.sample();
   return {balls.ladder().back(), balls.turned_at(balls.ladder().back()).to_original};

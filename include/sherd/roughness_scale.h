@@ -28,7 +28,7 @@
 // ball's own scale (bumps, noise), rougher there than a gentle break — and
 // the types are not to be trusted: the pipeline says so. On 384 labelled
 // fragments (10k–200k, gentle to default relief, the real brick) the share
-// was 0.55 on the one whose types came out inverted, at most 0.06 on every
+// was 0.53 on the one whose types came out inverted, at most 0.06 on every
 // other (bench/README.md, "Session 10").
 //
 // The check samples: every `sample_every`-th interior vertex of every face
@@ -66,6 +66,11 @@ struct RoughnessScaleParams {
   double found_fracture_share = 0.1;
   /// One ball centre per this many interior vertices of a face.
   int sample_every = 16;
+  /// The same for the converse check: denser, as its reading (one share
+  /// over all faces) was the same at every 4th, 8th and 16th vertex and
+  /// lost at every 32nd (bench/README.md, "Session 10"); it runs beside the
+  /// stages after it, so the extra balls cost little.
+  int converse_sample_every = 8;
 };
 
 /// What the check found.
