@@ -1,5 +1,12 @@
 #include "sherd/pipeline.h"
 
+#include "concurrent_sets.h"
+
+#include "sherd/edge_points.h"
+#include "sherd/errors.h"
+#include "sherd/normals.h"
+#include "sherd/seed_order.h"
+
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -9,12 +16,6 @@
 #include <chrono>
 #include <numeric>
 #include <tuple>
-
-#include "concurrent_sets.h"
-#include "sherd/edge_points.h"
-#include "sherd/errors.h"
-#include "sherd/normals.h"
-#include "sherd/seed_order.h"
 
 namespace sherd {
 namespace {
