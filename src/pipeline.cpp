@@ -418,14 +418,10 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   if (r.larger_ball.turned_original >= unstable_types_share)
     r.warnings.push_back(fmt::format(
         "face types depend on the scale: a roughness ball of {:g} edge lengths instead of {:g} turns {:.0f}% "
-        "of the "
-        "surface from fracture to original, where a break reads rougher at a larger ball, not smoother; the "
-        "faces "
-        "called fracture may be original surface with bumps or noise at the ball's scale, rougher there than "
-        "a gentle "
-        "break, and the types the wrong way round; look at the picture (--render), and with labelled "
-        "fragments of "
-        "this kind, sherd calibrate fits the thresholds",
+        "of the surface from fracture to original, where a break reads rougher at a larger ball, not "
+        "smoother; the faces called fracture may be original surface with bumps or noise at the ball's "
+        "scale, rougher there than a gentle break, and the types the wrong way round; look at the picture "
+        "(--render), and with labelled fragments of this kind, sherd calibrate fits the thresholds",
         r.larger_ball.ball_radius, p.roughness_params.ball_radius, 100 * r.larger_ball.turned_original));
   if (fracture_faces == 0) r.warnings.push_back("no fracture face found: is this an unbroken surface?");
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
