@@ -3,7 +3,10 @@
 # process per mesh, on fragment-like meshes of 35k, 250k, 1M and 4M vertices
 # in random vertex order. Each size runs once to warm up, then three times;
 # the row is the run with the median wall time. Prints the markdown table of
-# bench/README.md.
+# bench/README.md. Stage columns are the report's stage times: seed order,
+# region growing, noise and thin faces run beside the roughness (and the
+# scale check's converse beside seams and merging), so those columns
+# overlap and sum to more than the wall time.
 #   bash bench/run_speed.sh [BUILD_DIR] [SIZES...]
 set -euo pipefail
 build=${1:-build}
