@@ -284,15 +284,13 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   auto& t = r.timings;
   // Stages 4–5 as prepared, unless they were prepared for other parameters.
   const bool prepared = p.grown && p.grown->grown_with(params.growing, params.noise, params.thin);
-  GrownFaces grown_faces =
-      prepared ? GrownFaces{}
-               : grow_faces(p.normals, p.neighbours, p.seeds, params.growing, params.noise, params.thin);
-  const GrownFaces& g = prepared ? *p.grown : grown_faces;
-  FaceLabels grown = g.labels;
+  GrownFaces g =
+      prepared ? *p.grown : grow_faces(p.normals, p.neighbours, p.seeds, params.growing, params.noise, params.thin);
+  if (!prepared) add_timings(t, g.timings);
+  FaceLabels grown = std::move(g.labels);
   counts.grown_faces = g.grown_faces;
   counts.noise_faces_merged = g.noise_faces_merged;
   counts.thin_faces_dissolved = g.thin_faces_dissolved;
-  if (!prepared) add_timings(t, g.timings);
   // ϖ always comes from e_{k,r}: the cylinder rule needs rough points that
   // see creases. The faces are judged by the fit residual when there is one.
   const auto interior = face_interior(grown, p.neighbours, params.face_types.seam_rings);
