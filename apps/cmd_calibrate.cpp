@@ -27,6 +27,7 @@ struct CalibrateOptions {
 };
 
 void run(const CalibrateOptions& o) {
+  prefault_heap(std::size_t{32} << 20);  // for the pipeline's many runs (huge_pages.cpp)
   std::vector<LabelledFragment> fragments;
   for (const std::string& input : o.inputs)
     for (LabelledFragment& f : read_labelled_fragments(input)) fragments.push_back(std::move(f));

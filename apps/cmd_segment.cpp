@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -130,6 +131,28 @@ std::string run_one(const fs::path& input, const fs::path& results, const Segmen
   return line;
 }
 
+/// Heap worth faulting in ahead (prefault_heap) for `items` run `jobs` at
+/// a time: ten times the file sizes of the `jobs` largest inputs, from 2 to
+/// 32 MiB. A binary PLY of a 35k-vertex fragment, 1.3 MB, touches about
+/// 13 MiB of heap; larger scans' per-vertex arrays get huge pages of their
+/// own, so more would only be cleared and not used (bench/README.md).
+std::size_t heap_to_prefault(const std::vector<BatchItem>& items, unsigned jobs) {
+  std::vector<std::uintmax_t> sizes;
+  for (const BatchItem& item : items) {
+    std::error_code ec;
+    const std::uintmax_t size = item.problem.empty() ? fs::file_size(item.input, ec) : 0;
+    sizes.push_back(ec ? 0 : size);
+  }
+  const std::size_t largest = std::min<std::size_t>(std::max(1u, jobs), sizes.size());
+  std::partial_sort(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(largest), sizes.end(),
+                    std::greater<>());
+  std::uintmax_t bytes = 0;
+  for (std::size_t i = 0; i < largest; ++i) bytes += 10 * sizes[i];
+  constexpr std::uintmax_t mib = std::uintmax_t{1} << 20;
+  return static_cast<std::size_t>(
+      std::clamp<std::uintmax_t>((bytes + 2 * mib - 1) / (2 * mib) * 2 * mib, 2 * mib, 32 * mib));
+}
+
 void run(SegmentOptions& o) {
   SegmentParams params = o.params_file.empty() ? SegmentParams{} : read_params_file(o.params_file);
   // Defaults < params file < flags given on the command line.
@@ -159,6 +182,7 @@ void run(SegmentOptions& o) {
   if (o.html) require_html_viewer();
   make_folder(o.outdir);
   std::vector<BatchItem> items = plan_batch(o.inputs, o.outdir);
+  prefault_heap(heap_to_prefault(items, o.jobs));
   for (const fs::path& set : incomplete_result_sets(o.outdir))
     if (std::none_of(items.begin(), items.end(), [&](const BatchItem& item) { return item.results == set; }))
       fmt::print(stderr,

@@ -23,8 +23,9 @@ void add_synth_forwarding(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 
-/// Faults `bytes` of heap in on huge pages and frees them for later
-/// allocations to reuse (apps/huge_pages.cpp).
+/// Faults `bytes` of heap in on huge pages, and the heap's head below its
+/// first 2 MiB boundary on small ones, and frees them for later allocations
+/// to reuse (apps/huge_pages.cpp).
 void prefault_heap(std::size_t bytes);
 
 /// After a failed parse of `app`: the line that names the first unknown

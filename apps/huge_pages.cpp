@@ -7,6 +7,7 @@
 // blocks of 2 MiB and more (aligned to 2 MiB and marked); everything else
 // goes to malloc as before. Only the CLI does this: the library leaves
 // allocation to its users.
+#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -16,6 +17,15 @@
 namespace {
 
 constexpr std::size_t huge_page = std::size_t{1} << 21;
+
+/// Faults in the pages of [begin, begin + bytes) for writing: in one call
+/// where the kernel can (Linux 5.14), else one store per page.
+void populate(char* begin, std::size_t bytes) {
+  if (::madvise(begin, bytes, MADV_POPULATE_WRITE) == 0) return;
+  // Volatile stores: a memset of memory that is freed unread may be elided.
+  volatile char* touch = begin;
+  for (std::size_t i = 0; i < bytes; i += 4096) touch[i] = 0;
+}
 
 void* allocate(std::size_t bytes) {
   if (bytes >= huge_page) {
@@ -35,17 +45,28 @@ void* allocate(std::size_t bytes) {
 namespace sherd::cli {
 
 void prefault_heap(std::size_t bytes) {
-  // Needs malloc to serve this from the heap and keep it after free (see
-  // the mallopt calls in main). Faulting 2 MiB pages in once here is far
-  // cheaper than faulting the same memory later 4 KiB at a time.
-  auto* block = static_cast<char*>(std::malloc(bytes + huge_page));
-  if (!block) return;
-  auto* aligned = reinterpret_cast<char*>((reinterpret_cast<std::uintptr_t>(block) + huge_page - 1) & ~(huge_page - 1));
-  ::madvise(aligned, bytes, MADV_HUGEPAGE);
-  // Volatile stores: a memset of memory that is freed unread may be elided.
-  volatile char* touch = block;
-  for (std::size_t i = 0; i < bytes + huge_page; i += 4096) touch[i] = 0;
-  std::free(block);
+  // malloc serves this block from the heap (not a mapping of its own) and
+  // keeps it there after the free (M_TRIM_THRESHOLD, see main), so later
+  // allocations reuse the pages faulted in here.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  if (auto* block = static_cast<char*>(std::malloc(bytes + huge_page))) {
+    const auto address = reinterpret_cast<std::uintptr_t>(block);
+    auto* aligned = reinterpret_cast<char*>((address + huge_page - 1) & ~(huge_page - 1));
+    auto* page = reinterpret_cast<char*>((address + 4095) & ~std::uintptr_t{4095});
+    // From the first 2 MiB boundary on huge pages; the head below it (up to
+    // 2 MiB, the heap's next allocations) on 4 KiB pages, populated in one
+    // call: one by one, their faults cost 8 µs each here, up to 4 ms.
+    ::madvise(aligned, bytes, MADV_HUGEPAGE);  // advice only: failure changes nothing
+    populate(page, static_cast<std::size_t>(aligned - page) + bytes);
+    std::free(block);
+  }
+  // Blocks of 4 MiB and more (the per-vertex arrays of a large scan) are
+  // mapped each on its own and handed back when freed. Kept in the heap,
+  // they left it full of holes too small for the next stage's arrays: the
+  // 3.94M-vertex brick peaked at 1,132 MiB with them there and at 886 MiB
+  // mapped, and the 985k brick spent half the time in the kernel (0.19 s
+  // against 0.36 s; their 2 MiB pages are faulted in whole, see allocate).
+  mallopt(M_MMAP_THRESHOLD, 4 << 20);
 }
 
 }  // namespace sherd::cli
