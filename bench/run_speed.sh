@@ -17,7 +17,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHERD_BUILD_BENCH=O
 cmake --build "$build" --target sherd_cli sherd_bench_fragment >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-echo "| vertices | read | vertex order | repair | adjacency | resampling | smoothing+normals+seeds+roughness | growing … seams | carry back | edges | write | total wall | peak RSS | bytes/vertex |"
+echo "| vertices | read | vertex order | welding+orienting | adjacency | resampling | smoothing+normals+seeds+roughness | growing … seams, scale check | carry back | edges | write | total wall | peak RSS | bytes/vertex |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in "${sizes[@]}"; do
   "$build/sherd_bench_fragment" "$n" "$work/frag$n.ply" >/dev/null
@@ -32,9 +32,9 @@ import json, sys
 r = json.load(open(sys.argv[1])); t = r["timings_s"]; n = r["mesh"]["vertices"]
 wall, rss = float(sys.argv[2]), int(sys.argv[3]) * 1024
 ms = lambda *k: f"{1000 * sum(t.get(x, 0) for x in k):.0f} ms"
-print(f"| {n:,} | {ms('read')} | {ms('vertex_order')} | {ms('repair')} | {ms('adjacency')} | {ms('resampling')} | "
+print(f"| {n:,} | {ms('read')} | {ms('vertex_order')} | {ms('welding', 'orienting')} | {ms('adjacency')} | {ms('resampling')} | "
       f"{ms('smoothing', 'normals', 'seed_order', 'roughness')} | "
-      f"{ms('region_growing', 'noise_faces', 'thin_faces', 'threshold', 'face_types', 'rough_patches', 'seams', 'merging')} | "
+      f"{ms('region_growing', 'noise_faces', 'thin_faces', 'threshold', 'face_types', 'rough_patches', 'seams', 'merging', 'roughness_scale')} | "
       f"{ms('carry_back', 'seam_votes')} | {ms('edges')} | {ms('write')} | {wall:.2f} s | "
       f"{rss / 2**20:.0f} MiB | {rss / n:.0f} |")
 PY
