@@ -114,13 +114,14 @@ std::vector<std::size_t> face_sizes(const FaceLabels& labels) {
   return size;
 }
 
-/// Little fracture, in small faces only: under this share of the vertices
-/// in all, none over `small_fracture_face`. Where a break reads as smooth
-/// as the surface, what stays rough is the rounding of edges and noise
-/// spots (bench/README.md, "Smooth breaks": 8 of the 10 such failures of
-/// the sweep, none of 210 correct fragments; thin pots' breaks are 6–18 %
-/// of the vertices, the largest piece at least 2.1 %).
-constexpr double little_fracture = 0.05, small_fracture_face = 0.02;
+/// Little fracture: under this share of the vertices typed fracture. Where
+/// a break reads as smooth as the surface, what stays rough is the rounding
+/// of edges and noise spots, or one small piece of the break. Of 455
+/// synthetic fragments typed correctly, the least fracture was a thin
+/// bowl's 7.7 %, of the real scans cake_part04's 8.3 %; of the breaks
+/// missed, the most fracture left was 4.9 % (bench/README.md, "Smooth
+/// breaks" and "Session 11: the breaks missed").
+constexpr double little_fracture = 0.05;
 
 /// Maps a result computed on the repaired mesh back to the mesh it was
 /// repaired from: every vertex gets the labels, roughness and edge flag of
@@ -425,17 +426,17 @@ FaceAnalysis analyse_faces(const PreparedMesh& p, const SegmentParams& params) {
   else if (fracture_faces == r.fracture.size()) r.warnings.push_back("every face is a fracture face: no original surface found");
   const std::vector<std::size_t> sizes = face_sizes(merged.labels);
   const std::size_t labelled = std::accumulate(sizes.begin(), sizes.end(), std::size_t{0});
-  std::size_t tiny = 0, fracture_vertices = 0, largest_fracture = 0;
+  std::size_t tiny = 0, fracture_vertices = 0;
   for (std::int32_t f = 0; f < r.labels.count; ++f) {
     tiny += 100 * sizes[f] < labelled;
-    if (r.fracture[f]) fracture_vertices += sizes[f], largest_fracture = std::max(largest_fracture, sizes[f]);
+    if (r.fracture[f]) fracture_vertices += sizes[f];
   }
   const auto share = [&](std::size_t count) { return static_cast<double>(count) / static_cast<double>(labelled); };
-  if (fracture_faces > 0 && share(fracture_vertices) < little_fracture && share(largest_fracture) < small_fracture_face)
+  if (fracture_faces > 0 && share(fracture_vertices) < little_fracture)
     r.warnings.push_back(fmt::format(
         "little fracture found ({} small face{}, {:.1f}% of the surface): the break may read as smooth as the "
-        "surface, leaving only rounded edges and noise rough; look at the picture (--render), and with labelled "
-        "fragments of this kind, sherd calibrate fits the thresholds",
+        "surface, leaving only rounded edges, noise or a small piece of the break rough; look at the picture "
+        "(--render), and with labelled fragments of this kind, sherd calibrate fits the thresholds",
         fracture_faces, fracture_faces == 1 ? "" : "s", 100 * share(fracture_vertices)));
   if (r.labels.count >= 10 && 2 * tiny > static_cast<std::size_t>(r.labels.count))
     r.warnings.push_back(fmt::format(

@@ -77,6 +77,18 @@ TEST(ScaleCheck, BreakNoBallSeesLeavesLittleFractureAndSaysSo) {
   EXPECT_TRUE(warns(r, "little fracture found"));
 }
 
+TEST(ScaleCheck, BreakMissedButForOnePieceLeavesLittleFractureAndSaysSo) {
+  // A noisy organic shape at 10k vertices (`sherd synth --sites 5
+  // --roughness 0.006 --vertices 10000 --seed 77`, the second noisy organic
+  // fragment) whose gentle breaks, half of its surface, read as smooth as
+  // its skin: one piece of a break, 2.3 % of the vertices, is all that is
+  // typed fracture.
+  const SynthFragment f = make_fragment(fragment(SynthObject::organic, 620001861, 0.006, 0.0, 5, 10000));
+  const SegmentResult r = segment(f.mesh);
+  EXPECT_LT(balanced_accuracy(r, f), 0.6);
+  EXPECT_TRUE(warns(r, "little fracture found"));
+}
+
 TEST(ScaleCheck, InvertedTypesOfABumpySurfaceAreSaidToDependOnTheScale) {
   // An abraded, noisy organic shape at 10k vertices (`sherd synth --sites 5
   // --roughness 0.006 --vertices 10000`, seed 1, the second organic
