@@ -155,14 +155,16 @@ double normal_fit_residual(std::span<const Vec3> positions, std::span<const Vec3
   // Affine fit from centred sums. (Plain sums: with Eigen's fixed-size rank
   // updates instead the roughness stage took 0.63 s at 1M vertices, with
   // these 0.42 s.) Per member (u, v, a, b): its tangential offset and normal, kept for the
-  // second fit (one buffer per thread, no allocation once warm).
+  // second fit (one buffer per thread, grown only for a larger ball and written in place:
+  // push_back's checks took 5 % of the stage).
   thread_local std::vector<std::array<double, 4>> members;
-  members.clear();
+  if (members.size() < ball.size()) members.resize(ball.size());
+  std::array<double, 4>* member = members.data();
   double su = 0, sv = 0, sa = 0, sb = 0, suu = 0, suv = 0, svv = 0, sua = 0, sub = 0, sva = 0, svb = 0;
   for (std::uint32_t q : ball) {
     const Vec3 offset = (positions[q] - centre) * scale;
     const double u = offset.dot(t1), v = offset.dot(t2), a = normals[q].dot(t1), b = normals[q].dot(t2);
-    members.push_back({u, v, a, b});
+    *member++ = {u, v, a, b};
     su += u, sv += v, sa += a, sb += b;
     suu += u * u, suv += u * v, svv += v * v, sua += u * a, sub += u * b, sva += v * a, svb += v * b;
   }
@@ -187,7 +189,7 @@ double normal_fit_residual(std::span<const Vec3> positions, std::span<const Vec3
   double yy = 0, square = 0;
   std::array<Eigen::Vector2d, 5> moment;
   moment.fill(Eigen::Vector2d::Zero());
-  for (const auto& [u, v, a, b] : members) {
+  for (const auto& [u, v, a, b] : std::span(members.data(), ball.size())) {
     const Eigen::Vector2d m(a, b);
     const double x = cx * u + cy * v, y = cx * v - cy * u;
     const double x2 = x * x, x3 = x2 * x;
