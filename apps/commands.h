@@ -23,6 +23,10 @@ void add_synth_forwarding(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 
+/// Keeps freed memory in the process and maps large blocks on their own
+/// (apps/huge_pages.cpp); called first in main.
+void set_heap_policy();
+
 /// Faults `bytes` of heap in on huge pages, and the heap's head below its
 /// first 2 MiB boundary on small ones, and frees them for later allocations
 /// to reuse (apps/huge_pages.cpp).

@@ -18,6 +18,14 @@ namespace {
 
 constexpr std::size_t huge_page = std::size_t{1} << 21;
 
+/// Blocks of this size and more (the per-vertex arrays of a large scan) are
+/// mapped each on its own and handed back when freed. Kept in the heap,
+/// they left it full of holes too small for the next stage's arrays: the
+/// 3.94M-vertex brick peaked at 1,132 MiB with them there and at 886 MiB
+/// mapped, and the 985k brick spent half the time in the kernel (0.19 s
+/// against 0.36 s; their 2 MiB pages are faulted in whole, see allocate).
+constexpr int own_mapping = 4 << 20;
+
 /// Faults in the pages of [begin, begin + bytes) for writing: in one call
 /// where the kernel can (Linux 5.14), else one store per page.
 void populate(char* begin, std::size_t bytes) {
@@ -46,7 +54,7 @@ namespace sherd::cli {
 
 void prefault_heap(std::size_t bytes) {
   // malloc serves this block from the heap (not a mapping of its own) and
-  // keeps it there after the free (M_TRIM_THRESHOLD, see main), so later
+  // keeps it there after the free (M_TRIM_THRESHOLD, set_heap_policy), so later
   // allocations reuse the pages faulted in here.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   if (auto* block = static_cast<char*>(std::malloc(bytes + huge_page))) {
@@ -60,13 +68,16 @@ void prefault_heap(std::size_t bytes) {
     populate(page, static_cast<std::size_t>(aligned - page) + bytes);
     std::free(block);
   }
-  // Blocks of 4 MiB and more (the per-vertex arrays of a large scan) are
-  // mapped each on its own and handed back when freed. Kept in the heap,
-  // they left it full of holes too small for the next stage's arrays: the
-  // 3.94M-vertex brick peaked at 1,132 MiB with them there and at 886 MiB
-  // mapped, and the 985k brick spent half the time in the kernel (0.19 s
-  // against 0.36 s; their 2 MiB pages are faulted in whole, see allocate).
-  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+  mallopt(M_MMAP_THRESHOLD, own_mapping);
+}
+
+void set_heap_policy() {
+  // Freed memory stays in the process for the next stage instead of going
+  // back to the kernel: every fresh page costs a fault (~8 µs here), and
+  // the stages allocate and free their temporaries in turn. Measured: see
+  // bench/README.md.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, own_mapping);
 }
 
 }  // namespace sherd::cli

@@ -4,17 +4,10 @@
 
 #include "sherd/version.h"
 
-#include <malloc.h>
-
 int main(int argc, char** argv) {
-  // Freed memory stays in the process for the next stage instead of going
-  // back to the kernel: every fresh page costs a fault (~8 µs here), and
-  // the stages allocate and free their temporaries in turn. Blocks of 4 MiB
-  // and more are mapped on their own, and `segment` faults in the heap it
-  // will need ahead (prefault_heap in huge_pages.cpp). Measured: see
-  // bench/README.md.
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+  // How freed memory is kept, and where `segment` faults in the heap it
+  // will need ahead: huge_pages.cpp.
+  sherd::cli::set_heap_policy();
   CLI::App app{
       "sherd: segments a scanned fragment into faces, tells original surface from fracture\n"
       "surface, and extracts the edge feature lines between faces."};
